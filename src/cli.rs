@@ -1,0 +1,161 @@
+//! The `sphysics` command line (clap). The binaries are thin wrappers over [`main_with`].
+
+use crate::error::{Error, Result};
+use crate::fortran::unformatted::Endian;
+use crate::io::part::Particles;
+use crate::io::Dim;
+use clap::{Parser, Subcommand, ValueEnum};
+use std::path::{Path, PathBuf};
+
+/// sphysics — a Rust drop-in replacement for SPHysics v2.2 (2D/3D) plus the Gabreil et al.
+/// (2022) rough-channel model.
+#[derive(Debug, Parser)]
+#[command(name = "sphysics", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Read every legacy SPHysics file in a case folder (or one file) and print a summary:
+    /// dimension, particle counts, options by name, frames and their times, and any gaps or
+    /// inconsistencies. Exits non-zero with a located error on a malformed file.
+    Info {
+        /// Case folders or single legacy files (INDAT, IPART, PART_nnnn, DT, ...), read
+        /// together as one case (e.g. a generator folder and a solver-output folder).
+        #[arg(default_value = ".")]
+        paths: Vec<PathBuf>,
+        /// Also exit non-zero (code 3) when files disagree with each other.
+        #[arg(long)]
+        strict: bool,
+    },
+    /// Convert a particle file (IPART / PART_nnnn / DETPART_nnnn / EPART) between the legacy
+    /// text format and the binary (Fortran unformatted sequential) variant.
+    Convert {
+        /// Input particle file (text or binary; detected).
+        input: PathBuf,
+        /// Output file.
+        output: PathBuf,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Binary)]
+        to: Format,
+        /// Byte order of binary output.
+        #[arg(long, value_enum, default_value_t = ByteOrder::Little)]
+        endian: ByteOrder,
+        /// Simulated time to store in a binary header (NaN when unknown).
+        #[arg(long)]
+        time: Option<f64>,
+    },
+}
+
+/// Particle file formats.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// The legacy `7e16.8` / `9e16.8` text.
+    Text,
+    /// Fortran unformatted sequential records (see `io::part`).
+    Binary,
+}
+
+/// Byte orders for binary output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ByteOrder {
+    /// Little-endian.
+    Little,
+    /// Big-endian.
+    Big,
+}
+
+fn read_particles_any(path: &Path) -> Result<(Particles, f64)> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    if bytes.len() >= 12 && &bytes[4..12] == b"SPHPART1" {
+        return Particles::parse_binary(path, &bytes);
+    }
+    let text = crate::error::text_from_bytes(path, bytes)?;
+    Ok((Particles::parse(path, &text, None::<Dim>)?, f64::NAN))
+}
+
+/// Runs a parsed command line; returns the process exit code.
+pub fn run(cli: Cli) -> Result<i32> {
+    match cli.command {
+        Command::Info { paths, strict } => {
+            let s = crate::info::summarize_all(&paths)?;
+            print!("{}", crate::info::render(&s));
+            if strict {
+                if let Some(e) = crate::info::strict_error(&s) {
+                    eprintln!("error: {e}");
+                    return Ok(3);
+                }
+            }
+            Ok(0)
+        }
+        Command::Convert { input, output, to, endian, time } => {
+            let (p, t) = read_particles_any(&input)?;
+            let bytes = match to {
+                Format::Text => p.to_text().into_bytes(),
+                Format::Binary => p.to_binary(
+                    time.unwrap_or(t),
+                    match endian {
+                        ByteOrder::Little => Endian::Little,
+                        ByteOrder::Big => Endian::Big,
+                    },
+                ),
+            };
+            std::fs::write(&output, bytes).map_err(|e| Error::io(&output, e))?;
+            eprintln!("wrote {} ({} particles, {})", output.display(), p.len(), p.dim);
+            Ok(0)
+        }
+    }
+}
+
+/// Parses `args` and runs; prints errors and returns the exit code (0 ok, 1 error, 2 usage).
+pub fn main_with<I, T>(args: I) -> i32
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { 2 } else { 0 };
+        }
+    };
+    match run(cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e}");
+            1
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn clap_definition_is_valid() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn every_option_is_documented() {
+        let cmd = Cli::command();
+        for sub in cmd.get_subcommands() {
+            assert!(sub.get_about().is_some(), "subcommand {} lacks help", sub.get_name());
+            for arg in sub.get_arguments() {
+                assert!(
+                    arg.get_help().is_some(),
+                    "{} {} lacks help",
+                    sub.get_name(),
+                    arg.get_id()
+                );
+            }
+        }
+    }
+}

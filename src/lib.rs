@@ -1,0 +1,18 @@
+//! # sphysics
+//!
+//! A Rust drop-in replacement for SPHysics v2.2 (2D and 3D weakly-compressible SPH for
+//! free-surface flows), extended with the rough-bed turbulence model of Gabreil et al. (2022).
+//!
+//! This crate reads and writes every legacy SPHysics file byte for byte ([`io`], on top of the
+//! gfortran I/O emulation in [`fortran`]), reports every bad input as a located [`Error`], and
+//! summarises case folders ([`info`]).
+
+#![warn(missing_docs)]
+
+pub mod cli;
+pub mod error;
+pub mod fortran;
+pub mod info;
+pub mod io;
+
+pub use error::{Error, Location, Result};
