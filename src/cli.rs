@@ -92,7 +92,13 @@ pub fn run(cli: Cli) -> Result<i32> {
             }
             Ok(0)
         }
-        Command::Convert { input, output, to, endian, time } => {
+        Command::Convert {
+            input,
+            output,
+            to,
+            endian,
+            time,
+        } => {
             let (p, t) = read_particles_any(&input)?;
             let bytes = match to {
                 Format::Text => p.to_text().into_bytes(),
@@ -105,7 +111,12 @@ pub fn run(cli: Cli) -> Result<i32> {
                 ),
             };
             std::fs::write(&output, bytes).map_err(|e| Error::io(&output, e))?;
-            eprintln!("wrote {} ({} particles, {})", output.display(), p.len(), p.dim);
+            eprintln!(
+                "wrote {} ({} particles, {})",
+                output.display(),
+                p.len(),
+                p.dim
+            );
             Ok(0)
         }
     }
@@ -147,7 +158,11 @@ mod tests {
     fn every_option_is_documented() {
         let cmd = Cli::command();
         for sub in cmd.get_subcommands() {
-            assert!(sub.get_about().is_some(), "subcommand {} lacks help", sub.get_name());
+            assert!(
+                sub.get_about().is_some(),
+                "subcommand {} lacks help",
+                sub.get_name()
+            );
             for arg in sub.get_arguments() {
                 assert!(
                     arg.get_help().is_some(),

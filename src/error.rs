@@ -184,7 +184,12 @@ pub fn text_from_bytes(path: &Path, bytes: Vec<u8>) -> Result<String> {
         Ok(s) => Ok(s),
         Err(pos) => {
             let line = bytes[..pos].iter().filter(|&&b| b == b'\n').count() + 1;
-            let col = pos - bytes[..pos].iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1) + 1;
+            let col = pos
+                - bytes[..pos]
+                    .iter()
+                    .rposition(|&b| b == b'\n')
+                    .map_or(0, |p| p + 1)
+                + 1;
             Err(Error::parse(
                 Location::new(path, line).with_column(col),
                 "file content",

@@ -289,7 +289,10 @@ fn cross_check(s: &mut Summary) {
     let f = &mut s.findings;
     if let Some(d) = &s.indat {
         let np = d.np as usize;
-        for (name, rows) in [("IPART", s.ipart_rows), ("EPART", s.epart.as_ref().map(|e| e.rows))] {
+        for (name, rows) in [
+            ("IPART", s.ipart_rows),
+            ("EPART", s.epart.as_ref().map(|e| e.rows)),
+        ] {
             if let Some(r) = rows {
                 if r != np {
                     f.push(format!("{name} has {r} rows but INDAT np = {np}"));
@@ -298,12 +301,18 @@ fn cross_check(s: &mut Summary) {
         }
         for fr in &s.parts {
             if fr.rows != np {
-                f.push(format!("PART_{:04} has {} rows but INDAT np = {np}", fr.number, fr.rows));
+                f.push(format!(
+                    "PART_{:04} has {} rows but INDAT np = {np}",
+                    fr.number, fr.rows
+                ));
             }
         }
         for fr in &s.detparts {
             if fr.rows != np {
-                f.push(format!("DETPART_{:04} has {} rows but INDAT np = {np}", fr.number, fr.rows));
+                f.push(format!(
+                    "DETPART_{:04} has {} rows but INDAT np = {np}",
+                    fr.number, fr.rows
+                ));
             }
         }
         if let Some(m) = &s.matlabin {
@@ -316,7 +325,11 @@ fn cross_check(s: &mut Summary) {
         }
         if let Some(n) = &s.normals {
             if n.len() != d.nb as usize {
-                f.push(format!("NORMALS.init has {} lines but INDAT nb = {}", n.len(), d.nb));
+                f.push(format!(
+                    "NORMALS.init has {} lines but INDAT nb = {}",
+                    n.len(),
+                    d.nb
+                ));
             }
             if d.i_bc != 1 {
                 f.push("NORMALS.init present although INDAT iBC is not 1 (repulsive)".into());
@@ -373,7 +386,9 @@ fn cross_check(s: &mut Summary) {
                 }
             }
             if let Some(rs) = &s.restart {
-                if rs.ngrab as usize + 1 != nrows && s.indat.as_ref().is_none_or(|d| d.i_restart_run == 0) {
+                if rs.ngrab as usize + 1 != nrows
+                    && s.indat.as_ref().is_none_or(|d| d.i_restart_run == 0)
+                {
                     f.push(format!(
                         "RESTART ngrab = {} but DT has {nrows} rows (expected ngrab + 1 for the final EPART row)",
                         rs.ngrab
@@ -433,7 +448,11 @@ pub fn render(s: &Summary) -> String {
             "dx = {}  dy = {}  dz = {}  h = {}  B = {}  h_SWL = {}  rho0 = {}  gamma = {}  coef = {}",
             d.dx, d.dy, d.dz, d.h, d.b, d.h_swl, d.rho0, d.gamma, d.coef
         );
-        let _ = writeln!(o, "domain: vlx = {}  vly = {}  vlz = {}", d.vlx, d.vly, d.vlz);
+        let _ = writeln!(
+            o,
+            "domain: vlx = {}  vly = {}  vlz = {}",
+            d.vlx, d.vly, d.vlz
+        );
         let opt = |n: &str, v: i32| format!("{v} ({})", option_name(n, v));
         let _ = writeln!(o, "kernel: {}", opt("i_kernel", d.i_kernel));
         let _ = writeln!(o, "time stepping: {}", opt("i_algorithm", d.i_algorithm));
@@ -446,8 +465,17 @@ pub fn render(s: &Summary) -> String {
             opt("i_density_filter", d.i_density_filter),
             d.ndt_filter_perform
         );
-        let _ = writeln!(o, "kernel correction: {}", opt("i_kernel_correction", d.i_kernel_correction));
-        let _ = writeln!(o, "viscosity: {}  value = {}", opt("i_viscos", d.i_viscos), d.viscos_val);
+        let _ = writeln!(
+            o,
+            "kernel correction: {}",
+            opt("i_kernel_correction", d.i_kernel_correction)
+        );
+        let _ = writeln!(
+            o,
+            "viscosity: {}  value = {}",
+            opt("i_viscos", d.i_viscos),
+            d.viscos_val
+        );
         let _ = writeln!(o, "equation of state: {}", opt("i_eos", d.i_eos));
         let _ = writeln!(
             o,
@@ -483,7 +511,12 @@ pub fn render(s: &Summary) -> String {
         let _ = writeln!(o, "restart mode: {}", opt("i_restart_run", d.i_restart_run));
         if !d.extra.is_empty() {
             let v: Vec<String> = d.extra.iter().map(|e| e.value.to_string()).collect();
-            let _ = writeln!(o, "INDAT records 48-{}: {}", 47 + d.extra.len(), v.join(", "));
+            let _ = writeln!(
+                o,
+                "INDAT records 48-{}: {}",
+                47 + d.extra.len(),
+                v.join(", ")
+            );
         }
     }
     if let Some(r) = s.ipart_rows {
@@ -539,10 +572,20 @@ pub fn render(s: &Summary) -> String {
         );
     }
     if let Some(g) = &s.gate {
-        let _ = writeln!(o, "gate: iopt_gate = {}  blocks = {}", g.iopt_gate, g.blocks.len());
+        let _ = writeln!(
+            o,
+            "gate: iopt_gate = {}  blocks = {}",
+            g.iopt_gate,
+            g.blocks.len()
+        );
     }
     if let Some(w) = &s.wavemaker {
-        let _ = writeln!(o, "wavemaker: iopt_wavemaker = {}  paddles = {}", w.iopt_wavemaker, w.paddles.len());
+        let _ = writeln!(
+            o,
+            "wavemaker: iopt_wavemaker = {}  paddles = {}",
+            w.iopt_wavemaker,
+            w.paddles.len()
+        );
         for p in &w.paddles {
             let _ = writeln!(
                 o,
@@ -556,16 +599,35 @@ pub fn render(s: &Summary) -> String {
         }
     }
     if let Some(ob) = &s.obstacle {
-        let _ = writeln!(o, "obstacle: iopt_obst = {}  rectangles = {}", ob.iopt_obst, ob.rectangles.len());
+        let _ = writeln!(
+            o,
+            "obstacle: iopt_obst = {}  rectangles = {}",
+            ob.iopt_obst,
+            ob.rectangles.len()
+        );
     }
     if let Some(t) = &s.tsunami {
-        let _ = writeln!(o, "Tsunami_Landslide.txt: wedge = {}", t.iopt_raichlen_wedge);
+        let _ = writeln!(
+            o,
+            "Tsunami_Landslide.txt: wedge = {}",
+            t.iopt_raichlen_wedge
+        );
     }
     if let Some(fb) = &s.floating {
-        let _ = writeln!(o, "floating bodies: {}  nbfm = {}", fb.bodies.len(), fb.nbfm);
+        let _ = writeln!(
+            o,
+            "floating bodies: {}  nbfm = {}",
+            fb.bodies.len(),
+            fb.nbfm
+        );
     }
     if let Some(n) = &s.normals {
-        let _ = writeln!(o, "NORMALS.init: {} boundary particles ({})", n.len(), n.dim);
+        let _ = writeln!(
+            o,
+            "NORMALS.init: {} boundary particles ({})",
+            n.len(),
+            n.dim
+        );
     }
     if !s.other_files.is_empty() {
         let _ = writeln!(o, "other files: {}", s.other_files.join(", "));

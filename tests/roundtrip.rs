@@ -11,13 +11,19 @@ fn every_fortran_written_fixture_round_trips_byte_identically() {
     let mut checked = std::collections::BTreeMap::<String, usize>::new();
     let mut failures = Vec::new();
     for path in common::walk(&root) {
-        let rel = path.strip_prefix(&root).unwrap().to_string_lossy().into_owned();
+        let rel = path
+            .strip_prefix(&root)
+            .unwrap()
+            .to_string_lossy()
+            .into_owned();
         // Inputs written by people (case files, paddle and wedge data) are not Fortran output.
         if rel.contains("/case/") || rel.starts_with("sphysics3d_guide_cases") {
             continue;
         }
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
-        let Some(kind) = FileKind::detect(&name) else { continue };
+        let Some(kind) = FileKind::detect(&name) else {
+            continue;
+        };
         let text = std::fs::read_to_string(&path).unwrap();
         match kind.reformat(&path, &text) {
             Ok(out) if out == text => {
@@ -27,7 +33,12 @@ fn every_fortran_written_fixture_round_trips_byte_identically() {
             Err(e) => failures.push(format!("{rel}: {e}")),
         }
     }
-    assert!(failures.is_empty(), "{} files differ:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} files differ:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
     // Guard against a vacuous pass: the fixture set has these kinds in these numbers at least.
     for (kind, min) in [
         ("Indat", 50),
@@ -44,7 +55,10 @@ fn every_fortran_written_fixture_round_trips_byte_identically() {
         ("Normals", 6),
     ] {
         let n = checked.get(kind).copied().unwrap_or(0);
-        assert!(n >= min, "only {n} {kind} files checked (expected ≥ {min}): {checked:?}");
+        assert!(
+            n >= min,
+            "only {n} {kind} files checked (expected ≥ {min}): {checked:?}"
+        );
     }
     eprintln!("round-tripped: {checked:?}");
 }

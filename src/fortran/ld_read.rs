@@ -278,8 +278,7 @@ impl LdReader {
         if let Some(first) = out.first() {
             if first.value.is_some() && first.line > start + 1 && out.len() == fields.len() {
                 let skipped = first.line - start - 1;
-                if skipped > 0 && (start..first.line - 1).all(|l| self.lines[l].trim().is_empty())
-                {
+                if skipped > 0 && (start..first.line - 1).all(|l| self.lines[l].trim().is_empty()) {
                     self.warnings.push(Warning {
                         location: self.loc(start + 1, None),
                         message: format!(
@@ -411,7 +410,11 @@ impl LdReader {
         loop {
             let Some(line) = self.lines.get(cur.line) else {
                 let what = if k == 0 {
-                    format!("a value for {name}")
+                    match kind {
+                        Kind::Int => "an integer".to_string(),
+                        Kind::Real => "a real number".to_string(),
+                        Kind::Str => "a string".to_string(),
+                    }
                 } else {
                     format!(
                         "{} more value(s) ({}) for this read",
@@ -436,8 +439,7 @@ impl LdReader {
             }
             if cur.col >= bytes.len() {
                 // End of record acts as a blank: move on (continuation when values are missing).
-                if k > 0 || cur.after_value || continued_from.is_some() || !line.trim().is_empty()
-                {
+                if k > 0 || cur.after_value || continued_from.is_some() || !line.trim().is_empty() {
                     continued_from.get_or_insert(cur.line + 1);
                 }
                 cur.line += 1;
@@ -470,7 +472,6 @@ impl LdReader {
             }
             // A token.
             let start = cur.col;
-            let text: String;
             if (c == b'\'' || c == b'"') && kind == Kind::Str {
                 let q = c;
                 let mut s = String::new();
@@ -515,7 +516,7 @@ impl LdReader {
             while j < bytes.len() && !matches!(bytes[j], b' ' | b'\t' | b',' | b'/') {
                 j += 1;
             }
-            text = line[start..j].to_string();
+            let text = line[start..j].to_string();
             cur.col = j;
             cur.after_value = true;
             let line_no = cur.line + 1;
@@ -591,12 +592,7 @@ impl LdReader {
                     "an integer that fits a default INTEGER (32 bits)",
                     format!("'{text}'"),
                 )),
-                None => Err(Error::parse(
-                    loc(),
-                    name,
-                    "an integer",
-                    format!("'{text}'"),
-                )),
+                None => Err(Error::parse(loc(), name, "an integer", format!("'{text}'"))),
             },
             Kind::Real => match parse_f64(text) {
                 Some(x) => Ok(Some(Value::Real(x))),
@@ -671,7 +667,7 @@ mod tests {
         let mut r = rd("1\n");
         r.int("a").unwrap();
         let e = r.int("b").unwrap_err().to_string();
-        assert_eq!(e, "t:2: b: expected a value for b, found end of file");
+        assert_eq!(e, "t:2: b: expected an integer, found end of file");
     }
 
     #[test]

@@ -51,7 +51,10 @@ pub(crate) fn sig_digits(x: f64, sig: usize) -> (Vec<u8>, i32) {
     let s = format!("{:.*e}", sig - 1, x.abs());
     let (mant, exp) = s.split_once('e').expect("LowerExp always has an exponent");
     let digits: Vec<u8> = mant.bytes().filter(u8::is_ascii_digit).collect();
-    (digits, exp.parse().expect("LowerExp exponent is an integer"))
+    (
+        digits,
+        exp.parse().expect("LowerExp exponent is an integer"),
+    )
 }
 
 fn non_finite(x: f64) -> Option<&'static str> {
@@ -203,7 +206,7 @@ mod tests {
         assert_eq!(r8(1.0), "   1.0000000000000000     ");
         assert_eq!(r8(0.0), "   0.0000000000000000     ");
         assert_eq!(r8(-1.0), "  -1.0000000000000000     ");
-        assert_eq!(r8(1.0000000000000001e-5), "   1.0000000000000001E-005");
+        assert_eq!(r8(1e-5), "   1.0000000000000001E-005");
         assert_eq!(r8(2.397_101_566_319_698), "   2.3971015663196980     ");
         assert_eq!(r8(0.170_144_538_468_388_42), "  0.17014453846838842     ");
     }

@@ -42,7 +42,11 @@ fn real_text(i: &str) -> IResult<&str, &str> {
 fn special_text(i: &str) -> IResult<&str, &str> {
     recognize(pair(
         sign,
-        alt((tag_no_case("infinity"), tag_no_case("inf"), tag_no_case("nan"))),
+        alt((
+            tag_no_case("infinity"),
+            tag_no_case("inf"),
+            tag_no_case("nan"),
+        )),
     ))(i)
 }
 

@@ -76,7 +76,9 @@ pub fn read_records<'a>(file: &Path, bytes: &'a [u8]) -> Result<(Endian, Vec<&'a
         }
         let tail = get(&bytes[pos + 4 + n..pos + 8 + n]);
         if tail != n {
-            return Err(bad(format!("leading marker {n} but trailing marker {tail}")));
+            return Err(bad(format!(
+                "leading marker {n} but trailing marker {tail}"
+            )));
         }
         recs.push(&bytes[pos + 4..pos + 4 + n]);
         pos += 8 + n;

@@ -61,7 +61,9 @@ pub struct FloatingBodies {
 }
 
 fn f32s(v: &[(f64, String)]) -> Vec<f32> {
-    v.iter().map(|(x, t)| parse_f32(t).unwrap_or(*x as f32)).collect()
+    v.iter()
+        .map(|(x, t)| parse_f32(t).unwrap_or(*x as f32))
+        .collect()
 }
 
 impl FloatingBodies {
@@ -82,12 +84,19 @@ impl FloatingBodies {
             out.dialect = Dialect::detect_r4_record(r.line_text(r.line())).unwrap_or_default();
             let inertia = f32s(&r.reals_on_record(&format!("body {k} inertia"), &[1, 3])?);
             let dims = f32s(&r.reals_on_record(&format!("body {k} dimensions"), &[2, 3])?);
-            let dim = if dims.len() == 3 { Dim::Three } else { Dim::Two };
+            let dim = if dims.len() == 3 {
+                Dim::Three
+            } else {
+                Dim::Two
+            };
             if inertia.len() != if dim == Dim::Three { 3 } else { 1 } {
                 return Err(Error::parse(
                     r.loc(r.line() - 1, None),
                     format!("body {k} inertia"),
-                    format!("{} values for a {dim} body", if dim == Dim::Three { 3 } else { 1 }),
+                    format!(
+                        "{} values for a {dim} body",
+                        if dim == Dim::Three { 3 } else { 1 }
+                    ),
                     format!("{} values", inertia.len()),
                 ));
             }

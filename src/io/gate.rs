@@ -41,7 +41,11 @@ impl Gate {
     /// Parses the file.
     pub fn parse(file: &Path, text: &str) -> Result<Self> {
         let mut r = LdReader::new(file, text);
-        let mut out = Gate { iopt_gate: 0, blocks: Vec::new(), dialect: Dialect::Modern };
+        let mut out = Gate {
+            iopt_gate: 0,
+            blocks: Vec::new(),
+            dialect: Dialect::Modern,
+        };
         let mut first = true;
         loop {
             if !first && r.at_eof() {

@@ -128,13 +128,15 @@ impl Indat {
                 continue;
             }
             let mut one = LdReader::new(file, &raw);
-            let value = one.r8(&format!("INDAT record {line}")).map_err(|e| match e {
-                Error::Parse(mut p) => {
-                    p.location.line = line;
-                    Error::Parse(p)
-                }
-                other => other,
-            })?;
+            let value = one
+                .r8(&format!("INDAT record {line}"))
+                .map_err(|e| match e {
+                    Error::Parse(mut p) => {
+                        p.location.line = line;
+                        Error::Parse(p)
+                    }
+                    other => other,
+                })?;
             d.extra.push(ExtraRecord { value, text: raw });
         }
         d.check(file)?;
@@ -174,10 +176,18 @@ impl Indat {
             return bad(26, "np ≥ 0", self.np.to_string());
         }
         if self.nb < 0 || self.nb > self.np {
-            return bad(27, "0 ≤ nb ≤ np", format!("nb = {} with np = {}", self.nb, self.np));
+            return bad(
+                27,
+                "0 ≤ nb ≤ np",
+                format!("nb = {} with np = {}", self.nb, self.np),
+            );
         }
         if self.nbf < 0 || self.nbf > self.nb {
-            return bad(28, "0 ≤ nbf ≤ nb", format!("nbf = {} with nb = {}", self.nbf, self.nb));
+            return bad(
+                28,
+                "0 ≤ nbf ≤ nb",
+                format!("nbf = {} with nb = {}", self.nbf, self.nb),
+            );
         }
         if ![1, 2, 3, 5].contains(&self.i_kernel) {
             return bad(1, "a kernel code 1, 2, 3 or 5", self.i_kernel.to_string());
@@ -193,7 +203,9 @@ mod tests {
     #[test]
     fn bad_record_is_named() {
         let text = "5\n1\nx\n";
-        let e = Indat::parse(Path::new("INDAT"), text).unwrap_err().to_string();
+        let e = Indat::parse(Path::new("INDAT"), text)
+            .unwrap_err()
+            .to_string();
         assert_eq!(
             e,
             "INDAT:3:1: INDAT record 3 (i_density_filter): expected an integer, found 'x'"

@@ -41,9 +41,22 @@ impl IniPosVel {
         let lattice = r.int("INI_POS_VEL lattice")? as i32;
         let (np, nb, nbf) = (c[0] as i32, c[1] as i32, c[2] as i32);
         if np < 0 || nb < 0 || nb > np || nbf > nb || nbf < 0 {
-            return Err(Error::parse(r.loc(line1, None), "INI_POS_VEL np nb nbf", "0 ≤ nbf ≤ nb ≤ np", format!("{np} {nb} {nbf}")));
+            return Err(Error::parse(
+                r.loc(line1, None),
+                "INI_POS_VEL np nb nbf",
+                "0 ≤ nbf ≤ nb ≤ np",
+                format!("{np} {nb} {nbf}"),
+            ));
         }
-        let mut out = IniPosVel { np, nb, nbf, dx: d[0], dz: d[1], lattice, ..Default::default() };
+        let mut out = IniPosVel {
+            np,
+            nb,
+            nbf,
+            dx: d[0],
+            dz: d[1],
+            lattice,
+            ..Default::default()
+        };
         for i in 1..=np {
             let v = r.r8s(&[
                 &format!("particle {i} x"),

@@ -86,18 +86,37 @@ impl Normals {
                 let loc = || Location::new(file, k + 1).with_column(*col);
                 if j >= a && j < a + b {
                     out.pointers.push(parse_int(tok).ok_or_else(|| {
-                        Error::parse(loc(), format!("iBP_Pointer_Info(i,{})", j - a + 1), "an integer", format!("'{tok}'"))
+                        Error::parse(
+                            loc(),
+                            format!("iBP_Pointer_Info(i,{})", j - a + 1),
+                            "an integer",
+                            format!("'{tok}'"),
+                        )
                     })?);
                 } else {
                     let x = parse_f64(tok).ok_or_else(|| {
-                        Error::parse(loc(), format!("NORMALS.init value {}", j + 1), "a real number", format!("'{tok}'"))
+                        Error::parse(
+                            loc(),
+                            format!("NORMALS.init value {}", j + 1),
+                            "a real number",
+                            format!("'{tok}'"),
+                        )
                     })?;
-                    if j < a { out.vectors.push(x) } else { out.positions.push(x) }
+                    if j < a {
+                        out.vectors.push(x)
+                    } else {
+                        out.positions.push(x)
+                    }
                 }
             }
         }
         if ncols == 0 {
-            return Err(Error::parse(Location::new(file, 1), "NORMALS.init", "one line per boundary particle", "an empty file"));
+            return Err(Error::parse(
+                Location::new(file, 1),
+                "NORMALS.init",
+                "one line per boundary particle",
+                "an empty file",
+            ));
         }
         Ok(out)
     }

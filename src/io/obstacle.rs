@@ -11,7 +11,9 @@ use crate::io::{record, Real};
 use std::path::Path;
 
 /// Names of a rectangle block's seven reals.
-pub const NAMES: [&str; 7] = ["XXmin", "XXmax", "YYmin", "YYmax", "ZZinf", "ZZmax", "slope"];
+pub const NAMES: [&str; 7] = [
+    "XXmin", "XXmax", "YYmin", "YYmax", "ZZinf", "ZZmax", "slope",
+];
 
 /// One rectangular obstacle.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,21 +40,34 @@ impl Obstacle {
     pub fn parse(file: &Path, text: &str) -> Result<Self> {
         let mut r = LdReader::new(file, text);
         let iopt_obst = r.int("obstacle record 1 (iopt_obst)")? as i32;
-        let mut out = Obstacle { iopt_obst, rectangles: Vec::new(), dialect: Dialect::Modern };
+        let mut out = Obstacle {
+            iopt_obst,
+            rectangles: Vec::new(),
+            dialect: Dialect::Modern,
+        };
         while !r.at_eof() {
             let flag = r.int("obstacle block flag (iopt_obst)")? as i32;
             let mut values = [Real::single(0.0); 7];
             for (k, name) in NAMES.iter().enumerate() {
                 let it = r.read(&[(name, Kind::Real)])?.remove(0);
                 if it.value.is_none() {
-                    return Err(Error::parse(r.loc(it.line, None), *name, "a value", "a null value"));
+                    return Err(Error::parse(
+                        r.loc(it.line, None),
+                        *name,
+                        "a value",
+                        "a null value",
+                    ));
                 }
                 values[k] = Real::from_token(it.real_or(0.0), &it.text);
                 if !values[k].double {
-                    out.dialect = Dialect::detect_r4_record(r.line_text(it.line)).unwrap_or_default();
+                    out.dialect =
+                        Dialect::detect_r4_record(r.line_text(it.line)).unwrap_or_default();
                 }
             }
-            out.rectangles.push(RectObstacle { iopt_obst: flag, values });
+            out.rectangles.push(RectObstacle {
+                iopt_obst: flag,
+                values,
+            });
         }
         Ok(out)
     }

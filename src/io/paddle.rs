@@ -64,7 +64,12 @@ impl PaddleMotion {
             out.u.push(v[2]);
         }
         if out.t.is_empty() {
-            return Err(Error::parse(Location::new(file, 1), "paddle rows", "at least one row t x u", "an empty file"));
+            return Err(Error::parse(
+                Location::new(file, 1),
+                "paddle rows",
+                "at least one row t x u",
+                "an empty file",
+            ));
         }
         Ok(out)
     }
@@ -76,7 +81,9 @@ impl PaddleMotion {
 
     /// Our text form.
     pub fn to_text(&self) -> String {
-        (0..self.t.len()).map(|i| format!("{}\t{}\t{}\n", self.t[i], self.x[i], self.u[i])).collect()
+        (0..self.t.len())
+            .map(|i| format!("{}\t{}\t{}\n", self.t[i], self.x[i], self.u[i]))
+            .collect()
     }
 
     /// Writes the file.

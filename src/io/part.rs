@@ -91,7 +91,9 @@ impl Particles {
     /// The columns in file order.
     pub fn columns(&self) -> Vec<&Vec<f64>> {
         match self.dim {
-            Dim::Two => vec![&self.x, &self.z, &self.u, &self.w, &self.rho, &self.p, &self.m],
+            Dim::Two => vec![
+                &self.x, &self.z, &self.u, &self.w, &self.rho, &self.p, &self.m,
+            ],
             Dim::Three => vec![
                 &self.x, &self.y, &self.z, &self.u, &self.v, &self.w, &self.rho, &self.p, &self.m,
             ],
@@ -204,7 +206,11 @@ impl Particles {
             return Err(bad(
                 "record 1 (header)",
                 "'SPHPART1', ndim, np, time (24 bytes)".into(),
-                format!("{} bytes starting {:02x?}", head.len(), &head[..head.len().min(8)]),
+                format!(
+                    "{} bytes starting {:02x?}",
+                    head.len(),
+                    &head[..head.len().min(8)]
+                ),
             ));
         }
         let ints = unformatted::i32s(&head[8..16], endian);
@@ -229,7 +235,11 @@ impl Particles {
             let r = recs[k + 1];
             if r.len() != 8 * np {
                 return Err(bad(
-                    &format!("record {} ({})", k + 2, column_names(ncols).split(' ').nth(k).unwrap_or("")),
+                    &format!(
+                        "record {} ({})",
+                        k + 2,
+                        column_names(ncols).split(' ').nth(k).unwrap_or("")
+                    ),
                     format!("{np} REAL(8) values ({} bytes)", 8 * np),
                     format!("{} bytes", r.len()),
                 ));

@@ -23,19 +23,32 @@ impl Restart {
     /// Parses RESTART text with the fixed columns 1–8, 9–24, 25–32, 33–48.
     pub fn parse(file: &Path, text: &str) -> Result<Self> {
         let line = text.split('\n').next().unwrap_or("").trim_end_matches('\r');
-        let cols = [(0usize, 8usize, "itime"), (8, 24, "time"), (24, 32, "ngrab"), (32, 48, "dt")];
+        let cols = [
+            (0usize, 8usize, "itime"),
+            (8, 24, "time"),
+            (24, 32, "ngrab"),
+            (32, 48, "dt"),
+        ];
         let mut vals = [0f64; 4];
         let mut ints = [0i64; 2];
         for (k, &(a, b, name)) in cols.iter().enumerate() {
             let field = line.get(a..b.min(line.len())).unwrap_or("").trim();
             let loc = Location::new(file, 1).with_column(a + 1);
-            let what = if k % 2 == 0 { "an integer in format i8" } else { "a real in format e16.8" };
+            let what = if k % 2 == 0 {
+                "an integer in format i8"
+            } else {
+                "a real in format e16.8"
+            };
             if field.is_empty() {
                 return Err(Error::parse(
                     loc,
                     format!("RESTART {name} (columns {}-{})", a + 1, b),
                     what,
-                    if line.trim().is_empty() { "an empty record".to_string() } else { "blank columns".to_string() },
+                    if line.trim().is_empty() {
+                        "an empty record".to_string()
+                    } else {
+                        "blank columns".to_string()
+                    },
                 ));
             }
             let ok = if k % 2 == 0 {
@@ -54,7 +67,12 @@ impl Restart {
                 ));
             }
         }
-        Ok(Self { itime: ints[0], time: vals[1], ngrab: ints[1], dt: vals[3] })
+        Ok(Self {
+            itime: ints[0],
+            time: vals[1],
+            ngrab: ints[1],
+            dt: vals[3],
+        })
     }
 
     /// Reads a RESTART file.

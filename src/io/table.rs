@@ -17,11 +17,7 @@ pub struct Rows {
 impl Rows {
     /// Number of rows.
     pub fn nrows(&self) -> usize {
-        if self.ncols == 0 {
-            0
-        } else {
-            self.values.len() / self.ncols
-        }
+        self.values.len().checked_div(self.ncols).unwrap_or(0)
     }
 
     /// Row `i`.
@@ -58,7 +54,10 @@ pub fn read_rows(
             return Err(Error::parse(
                 Location::new(file, b),
                 format!("row {}", b - skip),
-                format!("a row of {}", describe(if ncols == 0 { allowed[0] } else { ncols })),
+                format!(
+                    "a row of {}",
+                    describe(if ncols == 0 { allowed[0] } else { ncols })
+                ),
                 "a blank line before more data",
             ));
         }

@@ -22,7 +22,11 @@ impl TsunamiLandslide {
     pub fn parse(file: &Path, text: &str) -> Result<Self> {
         let mut r = LdReader::new(file, text);
         let iopt = r.int("Tsunami_Landslide.txt record 1 (iopt_RaichlenWedge)")? as i32;
-        let mut out = Self { iopt_raichlen_wedge: iopt, bslope: None, dialect: Dialect::Modern };
+        let mut out = Self {
+            iopt_raichlen_wedge: iopt,
+            bslope: None,
+            dialect: Dialect::Modern,
+        };
         if iopt == 1 {
             out.bslope = Some(r.r4("Tsunami_Landslide.txt record 2 (bslope)")?);
             out.dialect = Dialect::detect_r4_record(r.line_text(2)).unwrap_or_default();

@@ -34,10 +34,18 @@ impl Vort {
             None => &[1, 3],
         };
         let rows = read_rows(file, text, 0, allowed, &|n| {
-            if n == 3 { "vortx vorty vortz".into() } else { "vorticity".into() }
+            if n == 3 {
+                "vortx vorty vortz".into()
+            } else {
+                "vorticity".into()
+            }
         })?;
         Ok(Self {
-            dim: if rows.ncols == 3 { Dim::Three } else { Dim::Two },
+            dim: if rows.ncols == 3 {
+                Dim::Three
+            } else {
+                Dim::Two
+            },
             values: rows.values,
         })
     }

@@ -70,7 +70,11 @@ impl Wavemaker {
     /// Parses the file.
     pub fn parse(file: &Path, text: &str) -> Result<Self> {
         let mut r = LdReader::new(file, text);
-        let mut out = Wavemaker { iopt_wavemaker: 0, paddles: Vec::new(), dialect: Dialect::Modern };
+        let mut out = Wavemaker {
+            iopt_wavemaker: 0,
+            paddles: Vec::new(),
+            dialect: Dialect::Modern,
+        };
         let mut first = true;
         loop {
             if !first && r.at_eof() {
@@ -156,7 +160,14 @@ impl Wavemaker {
             s += &record([ld_write::int(p.i_paddle_type.into())]);
             s += &record([ld_write::int(p.nwavemaker_ini.into())]);
             s += &record([ld_write::int(p.nwavemaker_end.into())]);
-            for x in [p.x_paddle_centre, p.x_paddle_start, p.paddle_swl, p.flap_length, p.stroke, p.twavemaker] {
+            for x in [
+                p.x_paddle_centre,
+                p.x_paddle_start,
+                p.paddle_swl,
+                p.flap_length,
+                p.stroke,
+                p.twavemaker,
+            ] {
                 s += &record([ld_write::r4(x, d)]);
             }
             s += &record([ld_write::string(&p.paddle_file_name, FILE_NAME_LEN)]);

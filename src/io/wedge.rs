@@ -37,7 +37,13 @@ impl WedgePositions {
     /// The file text as SPHysicsgen writes it.
     pub fn to_text(&self) -> String {
         (0..self.x.len())
-            .map(|i| format!("{}{}\n", fixed::e(self.x[i], 18, 10), fixed::e(self.z[i], 18, 10)))
+            .map(|i| {
+                format!(
+                    "{}{}\n",
+                    fixed::e(self.x[i], 18, 10),
+                    fixed::e(self.z[i], 18, 10)
+                )
+            })
             .collect()
     }
 
@@ -62,14 +68,19 @@ impl WedgeMotion {
         let mut lines = text.split('\n').enumerate();
         let (_, first) = lines.next().unwrap_or((0, ""));
         let f = split_fields(first.trim_end_matches('\r'));
-        let count = f.first().and_then(|(_, t)| parse_int(t)).filter(|&n| n >= 0).ok_or_else(|| {
-            Error::parse(
-                Location::new(file, 1),
-                "wedge record count",
-                "a non-negative integer",
-                f.first().map_or("an empty line".to_string(), |(_, t)| format!("'{t}'")),
-            )
-        })? as usize;
+        let count = f
+            .first()
+            .and_then(|(_, t)| parse_int(t))
+            .filter(|&n| n >= 0)
+            .ok_or_else(|| {
+                Error::parse(
+                    Location::new(file, 1),
+                    "wedge record count",
+                    "a non-negative integer",
+                    f.first()
+                        .map_or("an empty line".to_string(), |(_, t)| format!("'{t}'")),
+                )
+            })? as usize;
         let mut out = Self::default();
         for (k, raw) in lines {
             if out.t.len() == count {
@@ -80,19 +91,34 @@ impl WedgeMotion {
                 continue;
             }
             if f.len() < 2 {
-                return Err(Error::parse(Location::new(file, k + 1), format!("wedge row {}", out.t.len() + 1), "2 values (t x_cm)", format!("{} values", f.len())));
+                return Err(Error::parse(
+                    Location::new(file, k + 1),
+                    format!("wedge row {}", out.t.len() + 1),
+                    "2 values (t x_cm)",
+                    format!("{} values", f.len()),
+                ));
             }
             let mut v = [0.0; 2];
             for j in 0..2 {
                 v[j] = parse_f64(f[j].1).ok_or_else(|| {
-                    Error::parse(Location::new(file, k + 1).with_column(f[j].0), format!("wedge row {}, {}", out.t.len() + 1, ["t", "x_cm"][j]), "a real number", format!("'{}'", f[j].1))
+                    Error::parse(
+                        Location::new(file, k + 1).with_column(f[j].0),
+                        format!("wedge row {}, {}", out.t.len() + 1, ["t", "x_cm"][j]),
+                        "a real number",
+                        format!("'{}'", f[j].1),
+                    )
                 })?;
             }
             out.t.push(v[0]);
             out.x_cm.push(v[1]);
         }
         if out.t.len() < count {
-            return Err(Error::parse(Location::new(file, text.lines().count() + 1), "wedge rows", format!("{count} rows as line 1 says"), format!("{} rows", out.t.len())));
+            return Err(Error::parse(
+                Location::new(file, text.lines().count() + 1),
+                "wedge rows",
+                format!("{count} rows as line 1 says"),
+                format!("{} rows", out.t.len()),
+            ));
         }
         Ok(out)
     }
