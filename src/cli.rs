@@ -83,6 +83,9 @@ pub fn run(cli: Cli) -> Result<i32> {
     match cli.command {
         Command::Info { paths, strict } => {
             let s = crate::info::summarize_all(&paths)?;
+            for w in &s.warnings {
+                eprintln!("{w}");
+            }
             print!("{}", crate::info::render(&s));
             if strict {
                 if let Some(e) = crate::info::strict_error(&s) {

@@ -173,9 +173,9 @@ pub fn read_text(path: &Path) -> Result<String> {
 
 /// Converts file bytes to text, with a located error on binary content.
 pub fn text_from_bytes(path: &Path, bytes: Vec<u8>) -> Result<String> {
-    let bad = bytes
-        .iter()
-        .position(|&b| b == 0 || (b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c)));
+    let bad = bytes.iter().position(|&b| {
+        b == 0 || b >= 0x80 || (b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c))
+    });
     let check = match bad {
         Some(pos) => Err(pos),
         None => String::from_utf8(bytes.clone()).map_err(|e| e.utf8_error().valid_up_to()),

@@ -78,6 +78,8 @@ pub struct Summary {
     pub tsunami: Option<TsunamiLandslide>,
     /// Files present that are not legacy SPHysics files.
     pub other_files: Vec<String>,
+    /// Warnings of the list-directed reads (input gfortran accepts silently).
+    pub warnings: Vec<String>,
     /// Gaps and inconsistencies found across files.
     pub findings: Vec<String>,
 }
@@ -174,7 +176,10 @@ pub fn summarize_all(paths: &[PathBuf]) -> Result<Summary> {
     let p = |n: &str| files[n].clone();
 
     if has("INDAT") {
-        s.indat = Some(Indat::read(&p("INDAT"))?);
+        let path = p("INDAT");
+        let (d, w) = Indat::parse_with_warnings(&path, &crate::error::read_text(&path)?)?;
+        s.warnings.extend(w.iter().map(ToString::to_string));
+        s.indat = Some(d);
     }
     s.dim = s.indat.as_ref().map(Indat::dim);
     if has("IPART") {

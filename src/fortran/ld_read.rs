@@ -248,11 +248,16 @@ impl LdReader {
         }
         if !allowed.contains(&out.len()) {
             let exp: Vec<String> = allowed.iter().map(usize::to_string).collect();
+            let plural = |n: usize| if n == 1 { "value" } else { "values" };
             return Err(Error::parse(
                 self.loc(line, None),
                 field,
-                format!("{} values", exp.join(" or ")),
-                format!("{} values", out.len()),
+                format!(
+                    "{} {}",
+                    exp.join(" or "),
+                    plural(*allowed.last().unwrap_or(&2))
+                ),
+                format!("{} {}", out.len(), plural(out.len())),
             ));
         }
         Ok(out)
@@ -426,11 +431,16 @@ impl LdReader {
                             .join(", ")
                     )
                 };
+                let found = if self.lines.iter().all(|l| l.trim().is_empty()) {
+                    "an empty file"
+                } else {
+                    "end of file"
+                };
                 return Err(Error::parse(
                     self.loc(cur.line + 1, None),
                     name,
                     what,
-                    "end of file",
+                    found,
                 ));
             };
             let bytes = line.as_bytes();

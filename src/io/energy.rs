@@ -20,6 +20,14 @@ impl Energy {
     /// Parses ENERGY text.
     pub fn parse(file: &Path, text: &str) -> Result<Self> {
         let rows = read_rows(file, text, 0, &[7], &|_| COLUMNS.join(" "))?;
+        if rows.nrows() == 0 {
+            return Err(Error::parse(
+                crate::error::Location::new(file, 1),
+                "ENERGY rows",
+                "at least the t = 0 row of 7 values",
+                "an empty file",
+            ));
+        }
         Ok(Self {
             rows: (0..rows.nrows())
                 .map(|i| rows.row(i).try_into().expect("7 columns"))

@@ -14,6 +14,7 @@ use crate::error::{Error, Result};
 use crate::fortran::ld_read::LdReader;
 use crate::fortran::ld_write::{self, Dialect};
 use crate::fortran::numbers::parse_f32;
+use crate::io::table::n_values;
 use crate::io::{record, Dim, Real};
 use std::path::Path;
 
@@ -89,15 +90,13 @@ impl FloatingBodies {
             } else {
                 Dim::Two
             };
-            if inertia.len() != if dim == Dim::Three { 3 } else { 1 } {
+            let want = if dim == Dim::Three { 3 } else { 1 };
+            if inertia.len() != want {
                 return Err(Error::parse(
                     r.loc(r.line() - 1, None),
                     format!("body {k} inertia"),
-                    format!(
-                        "{} values for a {dim} body",
-                        if dim == Dim::Three { 3 } else { 1 }
-                    ),
-                    format!("{} values", inertia.len()),
+                    format!("{} for a {dim} body", n_values(want)),
+                    n_values(inertia.len()),
                 ));
             }
             out.dim = dim;

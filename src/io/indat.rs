@@ -4,7 +4,7 @@
 
 use crate::error::{Error, Location, Result};
 use crate::fortran::fixed;
-use crate::fortran::ld_read::LdReader;
+use crate::fortran::ld_read::{LdReader, Warning};
 use crate::fortran::ld_write::{self, Dialect};
 use crate::io::Dim;
 use std::path::Path;
@@ -119,6 +119,12 @@ pub struct ExtraRecord {
 impl Indat {
     /// Parses INDAT text; errors name the record by number and SPHysics name.
     pub fn parse(file: &Path, text: &str) -> Result<Self> {
+        Self::parse_with_warnings(file, text).map(|(d, _)| d)
+    }
+
+    /// Parses INDAT text and also returns the warnings of the list-directed reads (blank
+    /// lines skipped, reads continued onto the next line).
+    pub fn parse_with_warnings(file: &Path, text: &str) -> Result<(Self, Vec<Warning>)> {
         let mut r = LdReader::new(file, text);
         let mut d = Self::read_records(&mut r)?;
         // Layout dialect from record 11 (h_SWL, REAL(4)).
@@ -140,7 +146,7 @@ impl Indat {
             d.extra.push(ExtraRecord { value, text: raw });
         }
         d.check(file)?;
-        Ok(d)
+        Ok((d, r.take_warnings()))
     }
 
     /// Reads and parses an INDAT file.

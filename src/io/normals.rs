@@ -84,11 +84,12 @@ impl Normals {
             let (a, b, _) = Self::layout(out.dim);
             for (j, (col, tok)) in f.iter().enumerate() {
                 let loc = || Location::new(file, k + 1).with_column(*col);
+                let particle = out.positions.len() / Self::layout(out.dim).2 + 1;
                 if j >= a && j < a + b {
                     out.pointers.push(parse_int(tok).ok_or_else(|| {
                         Error::parse(
                             loc(),
-                            format!("iBP_Pointer_Info(i,{})", j - a + 1),
+                            format!("iBP_Pointer_Info({particle},{})", j - a + 1),
                             "an integer",
                             format!("'{tok}'"),
                         )

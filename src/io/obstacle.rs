@@ -46,14 +46,16 @@ impl Obstacle {
             dialect: Dialect::Modern,
         };
         while !r.at_eof() {
-            let flag = r.int("obstacle block flag (iopt_obst)")? as i32;
+            let b = out.rectangles.len() + 1;
+            let flag = r.int(&format!("obstacle block {b} flag (iopt_obst)"))? as i32;
             let mut values = [Real::single(0.0); 7];
             for (k, name) in NAMES.iter().enumerate() {
-                let it = r.read(&[(name, Kind::Real)])?.remove(0);
+                let field = format!("obstacle block {b} {name}");
+                let it = r.read(&[(&field, Kind::Real)])?.remove(0);
                 if it.value.is_none() {
                     return Err(Error::parse(
-                        r.loc(it.line, None),
-                        *name,
+                        r.loc(it.line, Some(it.column)),
+                        field,
                         "a value",
                         "a null value",
                     ));

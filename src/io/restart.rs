@@ -44,8 +44,8 @@ impl Restart {
                     loc,
                     format!("RESTART {name} (columns {}-{})", a + 1, b),
                     what,
-                    if line.trim().is_empty() {
-                        "an empty record".to_string()
+                    if text.trim().is_empty() {
+                        "an empty file".to_string()
                     } else {
                         "blank columns".to_string()
                     },

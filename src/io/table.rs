@@ -26,6 +26,15 @@ impl Rows {
     }
 }
 
+/// "1 value", "7 values".
+pub fn n_values(n: usize) -> String {
+    if n == 1 {
+        "1 value".to_string()
+    } else {
+        format!("{n} values")
+    }
+}
+
 /// Reads rows of reals from `text`, skipping `skip` header lines.
 ///
 /// `allowed` lists the acceptable column counts (e.g. `[7, 9]` for a PART file of unknown
@@ -68,10 +77,10 @@ pub fn read_rows(
                     format!("row {}", line_no - skip),
                     allowed
                         .iter()
-                        .map(|&n| format!("{n} values ({})", describe(n)))
+                        .map(|&n| format!("{} ({})", n_values(n), describe(n)))
                         .collect::<Vec<_>>()
                         .join(" or "),
-                    format!("{} values", fields.len()),
+                    n_values(fields.len()),
                 ));
             }
             ncols = fields.len();
@@ -79,8 +88,12 @@ pub fn read_rows(
             return Err(Error::parse(
                 Location::new(file, line_no),
                 format!("row {}", line_no - skip),
-                format!("{ncols} values ({}) like the rows before", describe(ncols)),
-                format!("{} values", fields.len()),
+                format!(
+                    "{} ({}) like the rows before",
+                    n_values(ncols),
+                    describe(ncols)
+                ),
+                n_values(fields.len()),
             ));
         }
         for (c, (col, tok)) in fields.iter().enumerate() {

@@ -40,6 +40,14 @@ impl Vort {
                 "vorticity".into()
             }
         })?;
+        if rows.nrows() == 0 {
+            return Err(Error::parse(
+                crate::error::Location::new(file, 1),
+                "VORT rows",
+                "one row per particle",
+                "an empty file",
+            ));
+        }
         Ok(Self {
             dim: if rows.ncols == 3 {
                 Dim::Three
