@@ -9,6 +9,7 @@
 
 #![warn(missing_docs)]
 
+pub mod case;
 pub mod cli;
 pub mod error;
 pub mod fortran;

@@ -1,0 +1,1 @@
+//! The Case-file question flow (being written).
