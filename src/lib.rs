@@ -13,6 +13,7 @@ pub mod case;
 pub mod cli;
 pub mod error;
 pub mod fortran;
+pub mod gen;
 pub mod info;
 pub mod io;
 

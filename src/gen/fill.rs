@@ -1,0 +1,87 @@
+//! Fluid placement: SPHysicsgen `fill_part` (ALGORITHMS.md §24.4) on SC or BCC lattices.
+//!
+//! Region limits are snapped to the particle grid (x max and z max to the nearest grid line,
+//! z max clipped at h_SWL); the fill starts at the bed whatever ZMin says (a documented quirk
+//! of the original); each SC point is followed by its BCC companion half a spacing up and
+//! along. In 3D the SC levels start half a spacing above the bed (as in the real case-5
+//! IPART), and the y direction is treated like x.
+
+use super::{nint, Builder, Consts, FilledRegion};
+use crate::case::Region;
+use crate::io::Dim;
+
+/// Fills one region; `beta_deg` is the bed slope under it (0 in a box).
+pub(crate) fn fill_part(
+    b: &mut Builder,
+    c: &Consts,
+    r: &Region,
+    beta_deg: f64,
+    log: &mut Vec<String>,
+) -> FilledRegion {
+    let [dx, dy, dz] = c.d;
+    let three = c.dim == Dim::Three;
+    let tb = (beta_deg as f32 as f64).to_radians().tan();
+    let n_ini = nint(r.min[0] / dx);
+    let n_end = nint(r.max[0] / dx);
+    let xmax = n_end as f64 * dx;
+    let xmin = r.min[0];
+    let (m_ini, m_end, ymin, ymax) = if three {
+        let (a, e) = (nint(r.min[1] / dy), nint(r.max[1] / dy));
+        (a, e, r.min[1], e as f64 * dy)
+    } else {
+        (0, 0, 0.0, 0.0)
+    };
+    let mut zmax = nint(r.max[2] / dz) as f64 * dz;
+    let h_swl = f64::from(c.h_swl);
+    if zmax > h_swl {
+        zmax = h_swl;
+    }
+    let zmin = nint(r.min[2] / dz) as f64 * dz;
+    let z0 = if three { 0.5 * dz } else { 0.0 };
+    let before = b.len();
+    for i in n_ini..=n_end {
+        let x1 = xmin + (i - n_ini) as f64 * dx;
+        let hk = (i - n_ini) as f64 * dx * tb;
+        let zinf = 0.0f64.min(hk);
+        let l_ini = (zinf / dz) as i64;
+        let mut l_end = (zmax / dz) as i64;
+        if (l_end as f64) * dz < r.max[2] {
+            l_end += 1;
+        }
+        for j in m_ini..=m_end {
+            let y1 = if three { ymin + (j - m_ini) as f64 * dy } else { 0.0 };
+            for k in l_ini..=l_end {
+                let z1 = zinf + z0 + (k - l_ini) as f64 * dz;
+                let hk2 = (x1 - n_ini as f64 * dx) * tb;
+                let y_ok = !three || (y1 > 0.999 * r.min[1] && y1 < 0.999 * r.max[1] + 0.5 * dy);
+                if z1 > 1.001 * hk2 + 0.25 * dz
+                    && z1 < 1.001 * zmax
+                    && x1 > 0.999 * r.min[0]
+                    && x1 < 0.999 * r.max[0] + 0.5 * dx
+                    && y_ok
+                {
+                    add(b, c, [x1, y1, z1], zmax);
+                }
+                if c.lattice == 2 {
+                    let (x2, y2, z2) = (x1 + 0.5 * dx, y1 + 0.5 * dy, z1 + 0.5 * dz);
+                    let y2_ok = !three || y2 <= 1.001 * ymax;
+                    if x2 <= 1.001 * xmax && z2 <= 1.001 * zmax && y2_ok {
+                        add(b, c, [x2, if three { y2 } else { 0.0 }, z2], zmax);
+                    }
+                }
+            }
+        }
+    }
+    log.push(format!(" Last Particle {:>11}", b.len()));
+    let _ = before;
+    FilledRegion {
+        min: [xmin, ymin, zmin],
+        max: [xmax, ymax, zmax],
+    }
+}
+
+fn add(b: &mut Builder, c: &Consts, x: [f64; 3], zmax: f64) {
+    let (rho, p) = c.hydrostatic(zmax, x[2]);
+    let m = c.fluid_mass(rho);
+    b.fluid(x, [0.0; 3], rho, p, m);
+}

@@ -1,0 +1,455 @@
+//! SPHysicsgen in Rust: from a [`Case`] to the particles and files SPHysicsgen_2D/3D write.
+//!
+//! Particle order, placement and precision follow `../shared/reference/ALGORITHMS.md` §24
+//! (2D) and §26 (3D), checked against the original generator's outputs in
+//! `../shared/fixtures`: fixed walls, then obstacles, then moving objects (wavemakers, gates,
+//! wedge), then floating bodies, then fluid. Positions are computed in f64 (SPHysicsgen keeps
+//! them in REAL(8)); densities, pressures, masses, B and h in f32 (REAL(4)), with the same
+//! mixed-precision expression order where it changes printed digits.
+
+mod fill;
+mod objects;
+mod walls;
+
+use crate::case::{Case, Geometry, Initial, ObstacleSpec, Region};
+use crate::error::{Error, Location, Result};
+use crate::fortran::ld_write::Dialect;
+use crate::io::floating::FloatingBodies;
+use crate::io::gate::Gate;
+use crate::io::indat::{ExtraRecord, Indat};
+use crate::io::matlabin::Matlabin;
+use crate::io::obstacle::Obstacle;
+use crate::io::part::Particles;
+use crate::io::restart::Restart;
+use crate::io::tsunami::TsunamiLandslide;
+use crate::io::wavemaker::Wavemaker;
+use crate::io::Dim;
+use std::path::Path;
+
+/// Gravity used by SPHysicsgen (REAL(4)). SPHysics: `g`.
+pub const G: f32 = 9.81;
+
+/// Everything SPHysicsgen writes for one case.
+#[derive(Debug, Clone)]
+pub struct Generated {
+    /// The particles, in SPHysics index order (IPART).
+    pub particles: Particles,
+    /// INDAT.
+    pub indat: Indat,
+    /// matlabin.
+    pub matlabin: Matlabin,
+    /// gate.
+    pub gate: Gate,
+    /// wavemaker.
+    pub wavemaker: Wavemaker,
+    /// obstacle.
+    pub obstacle: Obstacle,
+    /// Tsunami_Landslide.txt.
+    pub tsunami: TsunamiLandslide,
+    /// Floating_Bodies.txt.
+    pub floating: FloatingBodies,
+    /// RESTART (restart mode 2 only).
+    pub restart: Option<Restart>,
+    /// Diagnostics printed while generating (part of the transcript).
+    pub log: Vec<String>,
+}
+
+/// Particle arrays under construction.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Builder {
+    pub dim: Dim,
+    pub pos: Vec<[f64; 3]>,
+    pub vel: Vec<[f64; 3]>,
+    pub rho: Vec<f32>,
+    pub p: Vec<f32>,
+    pub m: Vec<f32>,
+}
+
+impl Builder {
+    /// Adds a boundary particle at rest (density and mass set later).
+    pub fn boundary(&mut self, x: [f64; 3]) {
+        self.pos.push(x);
+        self.vel.push([0.0; 3]);
+        self.rho.push(0.0);
+        self.p.push(0.0);
+        self.m.push(0.0);
+    }
+
+    /// Adds a fluid particle.
+    pub fn fluid(&mut self, x: [f64; 3], v: [f64; 3], rho: f32, p: f32, m: f32) {
+        self.pos.push(x);
+        self.vel.push(v);
+        self.rho.push(rho);
+        self.p.push(p);
+        self.m.push(m);
+    }
+
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+
+    fn into_particles(self) -> Particles {
+        let mut t = Particles::new(self.dim);
+        let three = self.dim == Dim::Three;
+        for i in 0..self.pos.len() {
+            t.x.push(self.pos[i][0]);
+            t.z.push(self.pos[i][2]);
+            t.u.push(self.vel[i][0]);
+            t.w.push(self.vel[i][2]);
+            if three {
+                t.y.push(self.pos[i][1]);
+                t.v.push(self.vel[i][1]);
+            }
+            t.rho.push(f64::from(self.rho[i]));
+            t.p.push(f64::from(self.p[i]));
+            t.m.push(f64::from(self.m[i]));
+        }
+        t
+    }
+}
+
+/// Constants derived from the answers, as SPHysicsgen computes them.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Consts {
+    pub dim: Dim,
+    pub rho0: f32,
+    pub gamma: f32,
+    pub expont: f32,
+    pub b: f32,
+    pub d: [f64; 3],
+    pub h_swl: f32,
+    /// 1 (SC) or 0.5 (BCC). SPHysics: `vnorm_mass`.
+    pub vnorm_mass: f32,
+    pub bc: i32,
+    pub lattice: i32,
+}
+
+impl Consts {
+    /// dx·dz (2D) or dx·dy·dz (3D), in f64.
+    pub fn cell_volume(&self) -> f64 {
+        match self.dim {
+            Dim::Two => self.d[0] * self.d[2],
+            Dim::Three => self.d[0] * self.d[1] * self.d[2],
+        }
+    }
+
+    /// Hydrostatic fluid density below the level `zmax`. SPHysics: `pressure`.
+    pub fn hydrostatic(&self, zmax: f64, z: f64) -> (f32, f32) {
+        let t = f64::from(self.rho0 * G) * (zmax - z) / f64::from(self.b);
+        let rho = (f64::from(self.rho0) * (1.0 + t).powf(f64::from(self.expont))) as f32;
+        let q = rho / self.rho0;
+        let q_gamma = if self.dim == Dim::Three {
+            // The real SPHysicsgen_3D output was built by an older gfortran whose REAL(4)
+            // power is exp(γ·log q) in single precision: it shows in one z level of the
+            // case-5 IPART (p = 0.26119265E+04 at z = 0.03375, where a correctly rounded
+            // power gives 0.26119216E+04).
+            let lg = f64::from(q).ln() as f32;
+            f64::from(self.gamma * lg).exp() as f32
+        } else {
+            q.powf(self.gamma)
+        };
+        let p = self.b * (q_gamma - 1.0);
+        (rho, p)
+    }
+
+    /// Fluid mass for density `rho`: vnorm_mass·ρ·dx·dz (·dy in 3D).
+    pub fn fluid_mass(&self, rho: f32) -> f32 {
+        let mut m = f64::from(self.vnorm_mass * rho) * self.d[0];
+        if self.dim == Dim::Three {
+            m *= self.d[1];
+        }
+        (m * self.d[2]) as f32
+    }
+}
+
+fn unsupported(case: &Case, what: &str) -> Error {
+    Error::Unsupported {
+        location: Location::new(&case.source, 0),
+        message: format!("the generator does not implement {what} yet"),
+    }
+}
+
+/// Runs SPHysicsgen on a parsed case.
+pub fn generate(case: &Case) -> Result<Generated> {
+    let dim = case.dim;
+    let (rho0, gamma) = if case.eos == 2 { (1.0f32, 1.4f32) } else { (1000.0f32, 7.0f32) };
+    let coef = if case.eos == 2 { 0.0f32 } else { case.coef_sound as f32 };
+    let h_swl = case.h_swl as f32;
+    let b = coef * coef * rho0 * G * h_swl / 7.0;
+    let d = case
+        .geometry
+        .spacing()
+        .ok_or_else(|| unsupported(case, "the external geometry (INI_POS_VEL)"))?;
+    let c = Consts {
+        dim,
+        rho0,
+        gamma,
+        expont: 1.0 / gamma,
+        b,
+        d,
+        h_swl,
+        vnorm_mass: if case.lattice == 2 { 0.5 } else { 1.0 },
+        bc: case.bc,
+        lattice: case.lattice,
+    };
+    let mut bld = Builder {
+        dim,
+        ..Default::default()
+    };
+    let mut log = Vec::new();
+    let (nb, nbf, nbfm, correct_pb, last_region);
+    match &case.geometry {
+        Geometry::Box(g) => {
+            if case.bc != 2 {
+                return Err(unsupported(case, "repulsive (Monaghan) walls in a box"));
+            }
+            if !g.walls.is_empty()
+                || !g.wavemakers.is_empty()
+                || !g.gates.is_empty()
+                || !g.bodies.is_empty()
+            {
+                return Err(unsupported(
+                    case,
+                    "walls, obstacles, wavemakers, gates or floating bodies in a box",
+                ));
+            }
+            walls::box_dbc(&mut bld, &c, g, &mut log);
+            for o in &g.obstacles {
+                match o {
+                    ObstacleSpec::Rect {
+                        kind,
+                        ndens,
+                        min,
+                        max,
+                        slope_deg,
+                    } => objects::rect_obstacle(&mut bld, &c, *kind, *ndens, *min, *max, *slope_deg),
+                    ObstacleSpec::Trapezoid { .. } => {
+                        return Err(unsupported(case, "trapezoids in a box"))
+                    }
+                }
+            }
+            nbf = bld.len();
+            nbfm = nbf;
+            nb = nbf;
+            match &g.initial {
+                Initial::Fill {
+                    correct_pressure,
+                    regions,
+                } => {
+                    let mut last = None;
+                    for r in regions {
+                        last = Some(fill::fill_part(&mut bld, &c, r, 0.0, &mut log));
+                    }
+                    correct_pb = *correct_pressure == 1;
+                    last_region = last;
+                }
+                _ => return Err(unsupported(case, "initial conditions 1 (set) and 3 (drop)")),
+            }
+        }
+        Geometry::Beach(_) => return Err(unsupported(case, "the beach geometry")),
+        Geometry::External => return Err(unsupported(case, "the external geometry")),
+    }
+    boundary_density(&mut bld, &c, nb, nbfm, correct_pb, last_region.as_ref());
+    let np = bld.len();
+    let indat = make_indat(case, &c, np, nb, nbf);
+    let extent = case.geometry.extent().unwrap_or_default();
+    let dialect = indat.dialect;
+    let matlabin = Matlabin {
+        np: np as i32,
+        vlx: extent[0] as f32,
+        vly: extent[1] as f32,
+        vlz: extent[2] as f32,
+        out: case.out as f32,
+        nb: nb as i32,
+        nbf: nbf as i32,
+        dialect,
+    };
+    let restart = (case.restart == 2).then(|| Restart {
+        itime: 0,
+        time: 0.0,
+        ngrab: 0,
+        dt: f64::from(case.dt as f32),
+    });
+    Ok(Generated {
+        particles: bld.into_particles(),
+        indat,
+        matlabin,
+        gate: Gate {
+            iopt_gate: 0,
+            blocks: Vec::new(),
+            dialect,
+        },
+        wavemaker: Wavemaker {
+            iopt_wavemaker: 0,
+            paddles: Vec::new(),
+            dialect,
+        },
+        obstacle: Obstacle {
+            iopt_obst: 0,
+            rectangles: Vec::new(),
+            dialect,
+        },
+        tsunami: TsunamiLandslide {
+            iopt_raichlen_wedge: 0,
+            bslope: None,
+            dialect,
+        },
+        floating: FloatingBodies {
+            iopt_floating_bodies: 0,
+            nbfm: nbfm as i32,
+            bodies: Vec::new(),
+            dim: Dim::Two,
+            dialect,
+        },
+        restart,
+        log,
+    })
+}
+
+/// The fill region actually used (limits snapped as `fill_part` does), for the boundary
+/// pressure correction.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct FilledRegion {
+    pub min: [f64; 3],
+    pub max: [f64; 3],
+}
+
+/// SPHysics `p_boundaries` / `correct_p_boundaries`: boundary density, pressure and mass.
+fn boundary_density(
+    bld: &mut Builder,
+    c: &Consts,
+    nb: usize,
+    nbfm: usize,
+    correct: bool,
+    last: Option<&FilledRegion>,
+) {
+    // SPHysicsgen stores dx·dz (dx·dy·dz) in a REAL(4) before multiplying (the 3D case-5
+    // masses, 0.56953127E-02, show it).
+    let vol = f64::from(c.cell_volume() as f32);
+    for i in 0..nb {
+        let mut rho = c.rho0;
+        let mut p = 0.0f32;
+        if correct {
+            if let Some(r) = last {
+                let x = bld.pos[i];
+                let inside = (0..3).all(|a| {
+                    (c.dim == Dim::Two && a == 1) || (x[a] >= r.min[a] && x[a] <= r.max[a])
+                });
+                if inside {
+                    (rho, p) = c.hydrostatic(r.max[2], x[2]);
+                }
+            }
+        }
+        let factor = if c.bc == 2 && i < nbfm { 0.5 } else { 1.0 };
+        bld.rho[i] = rho;
+        bld.p[i] = p;
+        bld.m[i] = (factor * f64::from(rho) * vol) as f32;
+    }
+}
+
+fn make_indat(case: &Case, c: &Consts, np: usize, nb: usize, nbf: usize) -> Indat {
+    let l = case.geometry.extent().unwrap_or_default();
+    let d = c.d;
+    let h = (case.h_coefficient as f32 as f64 * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
+        as f32;
+    let three = case.dim == Dim::Three;
+    let periodic = match &case.geometry {
+        Geometry::Box(b) => b.periodic,
+        Geometry::Beach(b) => b.periodic,
+        Geometry::External => [0; 3],
+    };
+    Indat {
+        i_kernel: case.kernel,
+        i_algorithm: case.algorithm,
+        i_density_filter: if case.riemann > 0 { 0 } else { case.density_filter },
+        i_viscos: case.viscosity,
+        i_bc: case.bc,
+        i_periodic_x: periodic[0],
+        i_periodic_y: periodic[1],
+        i_periodic_z: periodic[2],
+        lattice: case.lattice,
+        i_eos: case.eos,
+        h_swl: c.h_swl,
+        b: c.b,
+        gamma: c.gamma,
+        coef: if case.eos == 2 { 0.0 } else { case.coef_sound as f32 },
+        eps: 0.5,
+        rho0: c.rho0,
+        viscos_val: case.viscos_val as f32,
+        visc_wall: if case.bc == 2 { 0.0 } else { case.visc_wall as f32 },
+        vlx: l[0] as f32,
+        vly: l[1] as f32,
+        vlz: l[2] as f32,
+        dx: d[0],
+        dy: d[1],
+        dz: d[2],
+        h,
+        np: np as i32,
+        nb: nb as i32,
+        nbf: nbf as i32,
+        ivar_dt: case.ivar_dt,
+        dt: case.dt as f32,
+        tmax: case.tmax as f32,
+        out: case.out as f32,
+        trec_ini: case.trec_ini as f32,
+        dtrec_det: case.dtrec_det as f32,
+        t_sta_det: case.t_sta_det as f32,
+        t_end_det: case.t_end_det as f32,
+        i_restart_run: case.restart,
+        cfl_number: case.cfl as f32,
+        te0: case.te0 as f32,
+        i_kernel_correction: case.kernel_correction,
+        i_riemann_solver: case.riemann,
+        i_tvd: case.itvd,
+        beta_lim: case.beta_lim as f32,
+        i_vort: case.vorticity,
+        ndt_verlet_perform: if case.algorithm == 2 { case.ndt_verlet_perform } else { 0 },
+        ndt_filter_perform: case.ndt_filter_perform,
+        ndt_dbc_perform: if case.bc == 1 { 0 } else { case.ndt_dbc_perform },
+        // SPHysicsgen_3D writes six more REAL(8) records; the real file holds 0, -1, 0, 0, 0,
+        // 0 and the guide does not say what they are, so we write those values.
+        extra: if three {
+            [0.0, -1.0, 0.0, 0.0, 0.0, 0.0]
+                .iter()
+                .map(|&v| ExtraRecord {
+                    value: v,
+                    text: crate::fortran::ld_write::r8(v),
+                })
+                .collect()
+        } else {
+            Vec::new()
+        },
+        dialect: if three { Dialect::Legacy } else { Dialect::Modern },
+    }
+}
+
+impl Generated {
+    /// Writes every file SPHysicsgen writes into `dir`.
+    pub fn write(&self, dir: &Path) -> Result<()> {
+        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        self.indat.write(&dir.join("INDAT"))?;
+        self.particles.write(&dir.join("IPART"))?;
+        self.matlabin.write(&dir.join("matlabin"))?;
+        self.obstacle.write(&dir.join("obstacle"))?;
+        self.wavemaker.write(&dir.join("wavemaker"))?;
+        self.gate.write(&dir.join("gate"))?;
+        self.tsunami.write(&dir.join("Tsunami_Landslide.txt"))?;
+        self.floating.write(&dir.join("Floating_Bodies.txt"))?;
+        if let Some(r) = &self.restart {
+            r.write(&dir.join("RESTART"))?;
+        }
+        Ok(())
+    }
+}
+
+/// Rounds like Fortran `nint` (half away from zero).
+pub(crate) fn nint(x: f64) -> i64 {
+    x.round() as i64
+}
+
+impl Region {
+    /// The region's bounds as given.
+    pub fn bounds(&self) -> ([f64; 3], [f64; 3]) {
+        (self.min, self.max)
+    }
+}
