@@ -6,9 +6,30 @@
 //! along. In 3D the SC levels start half a spacing above the bed (as in the real case-5
 //! IPART), and the y direction is treated like x.
 
-use super::{nint, Builder, Consts, FilledRegion};
+use super::objects::PaddleShape;
+use super::{nint, tan_r4, Builder, Consts, FilledRegion};
 use crate::case::Region;
 use crate::io::Dim;
+
+/// Places where `fill_part` puts no fluid.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Exclusions {
+    /// Nothing behind a paddle: x ≤ X_extra(z) + ½dx.
+    pub paddles: Vec<PaddleShape>,
+    /// Floating-body rectangles (x0, z0, x1, z1), enlarged by 0.99 spacing.
+    pub bodies: Vec<[f64; 4]>,
+}
+
+impl Exclusions {
+    fn excludes(&self, c: &Consts, x: f64, z: f64) -> bool {
+        let [dx, _, dz] = c.d;
+        self.paddles.iter().any(|p| x <= p.x_at(z) + 0.5 * dx)
+            || self.bodies.iter().any(|r| {
+                x >= r[0] - 0.99 * dx && x <= r[2] + 0.99 * dx && z >= r[1] - 0.99 * dz
+                    && z <= r[3] + 0.99 * dz
+            })
+    }
+}
 
 /// Fills one region; `beta_deg` is the bed slope under it (0 in a box).
 pub(crate) fn fill_part(
@@ -16,11 +37,15 @@ pub(crate) fn fill_part(
     c: &Consts,
     r: &Region,
     beta_deg: f64,
+    excl: &Exclusions,
     log: &mut Vec<String>,
 ) -> FilledRegion {
     let [dx, dy, dz] = c.d;
     let three = c.dim == Dim::Three;
-    let tb = (beta_deg as f32 as f64).to_radians().tan();
+    let tb = f64::from(tan_r4(beta_deg));
+    // SPHysicsgen keeps XMax, ZMin and ZMax as given in REAL(4) (its "XXmax_initial" echo).
+    let xmax_in = f64::from(r.max[0] as f32);
+    let zmax_in = f64::from(r.max[2] as f32);
     let n_ini = nint(r.min[0] / dx);
     let n_end = nint(r.max[0] / dx);
     let xmax = n_end as f64 * dx;
@@ -36,7 +61,13 @@ pub(crate) fn fill_part(
     if zmax > h_swl {
         zmax = h_swl;
     }
-    let zmin = nint(r.min[2] / dz) as f64 * dz;
+    // The recalculated ZMin (used by the boundary-pressure correction): on the grid for DBC,
+    // half a spacing lower for repulsive walls (L_ini − 1 + ½).
+    let zmin = if c.bc == 1 {
+        (nint(r.min[2] / dz) as f64 - 0.5) * dz
+    } else {
+        nint(r.min[2] / dz) as f64 * dz
+    };
     let z0 = if three { 0.5 * dz } else { 0.0 };
     let before = b.len();
     for i in n_ini..=n_end {
@@ -45,19 +76,22 @@ pub(crate) fn fill_part(
         let zinf = 0.0f64.min(hk);
         let l_ini = (zinf / dz) as i64;
         let mut l_end = (zmax / dz) as i64;
-        if (l_end as f64) * dz < r.max[2] {
+        if (l_end as f64) * dz < zmax_in {
             l_end += 1;
         }
         for j in m_ini..=m_end {
             let y1 = if three { ymin + (j - m_ini) as f64 * dy } else { 0.0 };
             for k in l_ini..=l_end {
                 let z1 = zinf + z0 + (k - l_ini) as f64 * dz;
+                if excl.excludes(c, x1, z1) {
+                    continue;
+                }
                 let hk2 = (x1 - n_ini as f64 * dx) * tb;
                 let y_ok = !three || (y1 > 0.999 * r.min[1] && y1 < 0.999 * r.max[1] + 0.5 * dy);
                 if z1 > 1.001 * hk2 + 0.25 * dz
                     && z1 < 1.001 * zmax
                     && x1 > 0.999 * r.min[0]
-                    && x1 < 0.999 * r.max[0] + 0.5 * dx
+                    && x1 < 0.999 * xmax_in + 0.5 * dx
                     && y_ok
                 {
                     add(b, c, [x1, y1, z1], zmax);

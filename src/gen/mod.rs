@@ -50,6 +50,8 @@ pub struct Generated {
     pub floating: FloatingBodies,
     /// RESTART (restart mode 2 only).
     pub restart: Option<Restart>,
+    /// NORMALS.init (repulsive boundaries only).
+    pub normals: Option<crate::io::normals::Normals>,
     /// Diagnostics printed while generating (part of the transcript).
     pub log: Vec<String>,
 }
@@ -63,11 +65,26 @@ pub(crate) struct Builder {
     pub rho: Vec<f32>,
     pub p: Vec<f32>,
     pub m: Vec<f32>,
+    /// Repulsive-wall neighbour pointers (1-based i−1, i+1; 0 = default).
+    pub ptr: Vec<[i64; 2]>,
 }
 
 impl Builder {
+    /// Adds a boundary particle with neighbour pointers.
+    pub fn boundary_with(&mut self, x: [f64; 3], ptr: [i64; 2]) {
+        self.boundary(x);
+        *self.ptr.last_mut().expect("just pushed") = ptr;
+    }
+
+    /// NORMALS.init for the first `nb` particles (None until the normals module exists).
+    fn normals(&self, nb: usize) -> Option<crate::io::normals::Normals> {
+        let _ = nb;
+        None
+    }
+
     /// Adds a boundary particle at rest (density and mass set later).
     pub fn boundary(&mut self, x: [f64; 3]) {
+        self.ptr.push([0, 0]);
         self.pos.push(x);
         self.vel.push([0.0; 3]);
         self.rho.push(0.0);
@@ -77,6 +94,7 @@ impl Builder {
 
     /// Adds a fluid particle.
     pub fn fluid(&mut self, x: [f64; 3], v: [f64; 3], rho: f32, p: f32, m: f32) {
+        self.ptr.push([0, 0]);
         self.pos.push(x);
         self.vel.push(v);
         self.rho.push(rho);
@@ -169,11 +187,25 @@ fn unsupported(case: &Case, what: &str) -> Error {
     }
 }
 
+/// Tangent of an angle given in degrees, as SPHysicsgen holds it: a REAL(4) (the case 3
+/// slope heights, e.g. 0.74074164E-03 at one spacing, show it).
+pub(crate) fn tan_r4(deg: f64) -> f32 {
+    (f64::from(deg as f32) * std::f64::consts::PI / 180.0).tan() as f32
+}
+
 /// Runs SPHysicsgen on a parsed case.
 pub fn generate(case: &Case) -> Result<Generated> {
     let dim = case.dim;
-    let (rho0, gamma) = if case.eos == 2 { (1.0f32, 1.4f32) } else { (1000.0f32, 7.0f32) };
-    let coef = if case.eos == 2 { 0.0f32 } else { case.coef_sound as f32 };
+    let (rho0, gamma) = if case.eos == 2 {
+        (1.0f32, 1.4f32)
+    } else {
+        (1000.0f32, 7.0f32)
+    };
+    let coef = if case.eos == 2 {
+        0.0f32
+    } else {
+        case.coef_sound as f32
+    };
     let h_swl = case.h_swl as f32;
     let b = coef * coef * rho0 * G * h_swl / 7.0;
     let d = case
@@ -197,63 +229,260 @@ pub fn generate(case: &Case) -> Result<Generated> {
         ..Default::default()
     };
     let mut log = Vec::new();
-    let (nb, nbf, nbfm, correct_pb, last_region);
-    match &case.geometry {
+    let dialect = if dim == Dim::Three {
+        Dialect::Legacy
+    } else {
+        Dialect::Modern
+    };
+    let mut out_gate = Gate {
+        iopt_gate: 0,
+        blocks: Vec::new(),
+        dialect,
+    };
+    let mut out_wave = Wavemaker {
+        iopt_wavemaker: 0,
+        paddles: Vec::new(),
+        dialect,
+    };
+    let mut out_obst = Obstacle {
+        iopt_obst: 0,
+        rectangles: Vec::new(),
+        dialect,
+    };
+    let mut out_fb = FloatingBodies {
+        iopt_floating_bodies: 0,
+        nbfm: 0,
+        bodies: Vec::new(),
+        dim,
+        dialect,
+    };
+    let mut excl = fill::Exclusions::default();
+    let (obstacles, wavemakers, gates, bodies) = match &case.geometry {
         Geometry::Box(g) => {
-            if case.bc != 2 {
-                return Err(unsupported(case, "repulsive (Monaghan) walls in a box"));
-            }
-            if !g.walls.is_empty()
-                || !g.wavemakers.is_empty()
-                || !g.gates.is_empty()
-                || !g.bodies.is_empty()
-            {
-                return Err(unsupported(
-                    case,
-                    "walls, obstacles, wavemakers, gates or floating bodies in a box",
-                ));
-            }
-            walls::box_dbc(&mut bld, &c, g, &mut log);
-            for o in &g.obstacles {
-                match o {
-                    ObstacleSpec::Rect {
-                        kind,
-                        ndens,
-                        min,
-                        max,
-                        slope_deg,
-                    } => objects::rect_obstacle(&mut bld, &c, *kind, *ndens, *min, *max, *slope_deg),
-                    ObstacleSpec::Trapezoid { .. } => {
-                        return Err(unsupported(case, "trapezoids in a box"))
-                    }
+            walls::box_walls(&mut bld, &c, g, &mut log);
+            for w in &g.walls {
+                if dim == Dim::Three {
+                    return Err(unsupported(case, "interior walls in 3D"));
                 }
+                objects::interior_wall(&mut bld, &c, w.x, w.z);
             }
-            nbf = bld.len();
-            nbfm = nbf;
-            nb = nbf;
-            match &g.initial {
-                Initial::Fill {
-                    correct_pressure,
-                    regions,
-                } => {
-                    let mut last = None;
-                    for r in regions {
-                        last = Some(fill::fill_part(&mut bld, &c, r, 0.0, &mut log));
-                    }
-                    correct_pb = *correct_pressure == 1;
-                    last_region = last;
-                }
-                _ => return Err(unsupported(case, "initial conditions 1 (set) and 3 (drop)")),
-            }
+            (&g.obstacles, &g.wavemakers, &g.gates, &g.bodies)
         }
-        Geometry::Beach(_) => return Err(unsupported(case, "the beach geometry")),
+        Geometry::Beach(g) => {
+            if dim == Dim::Three {
+                return Err(unsupported(case, "the 3D beach"));
+            }
+            walls::beach_walls(&mut bld, &c, g, &mut log);
+            (&g.obstacles, &g.wavemakers, &g.gates, &g.bodies)
+        }
         Geometry::External => return Err(unsupported(case, "the external geometry")),
+    };
+    out_obst.iopt_obst = i32::from(!obstacles.is_empty());
+    for o in obstacles {
+        match o {
+            ObstacleSpec::Rect {
+                kind,
+                ndens,
+                min,
+                max,
+                slope_deg,
+            } => {
+                objects::rect_obstacle(&mut bld, &c, *kind, *ndens, *min, *max, *slope_deg);
+                let r8 = crate::io::Real::double;
+                let r4 = |x: f64| crate::io::Real::single(x as f32);
+                out_obst.rectangles.push(crate::io::obstacle::RectObstacle {
+                    iopt_obst: 1,
+                    values: [
+                        r8(min[0]),
+                        r8(max[0]),
+                        r4(min[1]),
+                        r4(max[1]),
+                        r4(min[2]),
+                        r8(max[2]),
+                        r4((*slope_deg as f32 as f64).to_radians()),
+                    ],
+                });
+            }
+            ObstacleSpec::Trapezoid { .. } => return Err(unsupported(case, "trapezoids")),
+        }
     }
+    let nbf = bld.len();
+    log.push(format!(" No of B. Fixed Particles {:>11}", nbf));
+    for w in wavemakers {
+        if dim == Dim::Three {
+            return Err(unsupported(case, "3D wavemakers"));
+        }
+        let answer = w.frequencies.last().map_or(0.0, |f| f.amplitude_or_stroke) as f32;
+        let stroke = if w.paddle_type == 1 {
+            2.0 * answer
+        } else {
+            answer
+        };
+        let x_start_3 = match &w.file_path {
+            Some(p) if w.paddle_type == 3 => {
+                let m = crate::io::paddle::PaddleMotion::read(p)?;
+                m.x[0] as f32
+            }
+            _ => 0.0,
+        };
+        let shape = objects::PaddleShape {
+            paddle_type: w.paddle_type,
+            x_centre: w.x_centre as f32,
+            swl: if w.paddle_type == 1 {
+                0.0
+            } else {
+                w.paddle_swl as f32
+            },
+            flap: if w.paddle_type == 2 {
+                w.flap_length as f32
+            } else {
+                0.0
+            },
+            stroke,
+            x_start_3,
+        };
+        let first = bld.len() + 1;
+        objects::wavemaker(&mut bld, &c, &shape, w.z);
+        excl.paddles.push(shape);
+        out_wave.iopt_wavemaker = 1;
+        out_wave.paddles.push(crate::io::wavemaker::Paddle {
+            iopt_wavemaker: 1,
+            i_paddle_type: w.paddle_type,
+            nwavemaker_ini: first as i32,
+            nwavemaker_end: bld.len() as i32,
+            x_paddle_centre: shape.x_centre,
+            x_paddle_start: 0.5 * stroke,
+            paddle_swl: shape.swl,
+            flap_length: shape.flap,
+            stroke,
+            twavemaker: w.twavemaker as f32,
+            paddle_file_name: w
+                .file_name
+                .clone()
+                .unwrap_or_else(|| "noPaddleFileName".to_string()),
+            frequencies: w
+                .frequencies
+                .iter()
+                .map(|f| crate::io::wavemaker::Frequency {
+                    amplitude: if w.paddle_type == 1 {
+                        f.amplitude_or_stroke as f32
+                    } else {
+                        0.0
+                    },
+                    period: f.period as f32,
+                    phase: f.phase as f32,
+                    twinitial: f.twinitial as f32,
+                })
+                .collect(),
+        });
+    }
+    for gt in gates {
+        let first = bld.len() + 1;
+        objects::gate(&mut bld, &c, gt.x, gt.y, gt.z);
+        out_gate.iopt_gate = 1;
+        out_gate.blocks.push(crate::io::gate::GateBlock {
+            iopt_gate: 1,
+            ngate_ini: first as i32,
+            ngate_end: bld.len() as i32,
+            velocity: if dim == Dim::Three {
+                vec![gt.v[0] as f32, gt.v[1] as f32, gt.v[2] as f32]
+            } else {
+                vec![gt.v[0] as f32, gt.v[2] as f32]
+            },
+            tgate: gt.tgate as f32,
+        });
+    }
+    if let Geometry::Beach(g) = &case.geometry {
+        if g.wedge.is_some() {
+            return Err(unsupported(case, "the sliding wedge"));
+        }
+    }
+    let nbfm = bld.len();
+    log.push(format!(" nbfm {:>12}", nbfm));
+    for (k, body) in bodies.iter().enumerate() {
+        if dim == Dim::Three {
+            return Err(unsupported(case, "3D floating bodies"));
+        }
+        if body.body_type != 1 {
+            return Err(unsupported(case, "antifer floating bodies"));
+        }
+        let (xd, zd) = (body.dims[0] as f32, body.dims[2] as f32);
+        let corner = [body.corner[0] as f32, body.corner[2] as f32];
+        let shift = [body.cog_shift[0] as f32, body.cog_shift[2] as f32];
+        let centre = [
+            corner[0] + 0.5 * xd + shift[0],
+            corner[1] + 0.5 * zd + shift[1],
+        ];
+        let sw = body.specific_weight as f32;
+        let mass = rho0 * sw * xd * zd;
+        let inertia = mass * (xd * xd + zd * zd) / 12.0 + mass * (shift[0] * shift[0] + shift[1] * shift[1]);
+        let sq = objects::Square {
+            corner,
+            dims: [xd, zd],
+            centre,
+            velocity: [body.velocity[0] as f32, body.velocity[2] as f32],
+            angle_deg: body.angle_deg[1] as f32,
+            omega: body.omega[1] as f32,
+        };
+        objects::floating_square(&mut bld, &c, &sq);
+        excl.bodies.push([
+            f64::from(corner[0]),
+            f64::from(corner[1]),
+            f64::from(corner[0] + xd),
+            f64::from(corner[1] + zd),
+        ]);
+        out_fb.iopt_floating_bodies = 1;
+        out_fb.bodies.push(crate::io::floating::Body {
+            index: k as i32 + 1,
+            mass,
+            inertia: vec![inertia],
+            dims: vec![xd, zd],
+            density: rho0 * sw,
+            specific_weight: sw,
+            friction: body.friction as f32,
+            centre: vec![crate::io::Real::single(centre[0]), crate::io::Real::single(centre[1])],
+            velocity: vec![sq.velocity[0], sq.velocity[1]],
+            omega: vec![sq.omega],
+            nb_fb: bld.len() as i32,
+        });
+    }
+    let nb = bld.len();
+    log.push(format!(" No of B. Particles {:>11}", nb));
+    out_fb.nbfm = nbfm as i32;
+    let (correct_pb, last_region) = match &case.geometry {
+        Geometry::Box(g) => match &g.initial {
+            Initial::Fill {
+                correct_pressure,
+                regions,
+            } => {
+                let mut last = None;
+                for r in regions {
+                    last = Some(fill::fill_part(&mut bld, &c, r, 0.0, &excl, &mut log));
+                }
+                (*correct_pressure == 1, last)
+            }
+            _ => return Err(unsupported(case, "initial conditions 1 (set) and 3 (drop)")),
+        },
+        Geometry::Beach(g) => {
+            let mut last = None;
+            if let Some(r) = &g.water_flat {
+                last = Some(fill::fill_part(&mut bld, &c, r, 0.0, &excl, &mut log));
+            }
+            if let Some(r) = &g.water_inclined {
+                last = Some(fill::fill_part(&mut bld, &c, r, g.slope_deg, &excl, &mut log));
+            }
+            if g.solitary.is_some() {
+                return Err(unsupported(case, "the solitary wave"));
+            }
+            (true, last)
+        }
+        Geometry::External => unreachable!("refused above"),
+    };
     boundary_density(&mut bld, &c, nb, nbfm, correct_pb, last_region.as_ref());
     let np = bld.len();
+    log.push(format!(" No of Particles {:>11}", np));
     let indat = make_indat(case, &c, np, nb, nbf);
     let extent = case.geometry.extent().unwrap_or_default();
-    let dialect = indat.dialect;
     let matlabin = Matlabin {
         np: np as i32,
         vlx: extent[0] as f32,
@@ -270,37 +499,21 @@ pub fn generate(case: &Case) -> Result<Generated> {
         ngrab: 0,
         dt: f64::from(case.dt as f32),
     });
+    let normals = (case.bc == 1).then(|| bld.normals(nb));
     Ok(Generated {
         particles: bld.into_particles(),
         indat,
         matlabin,
-        gate: Gate {
-            iopt_gate: 0,
-            blocks: Vec::new(),
-            dialect,
-        },
-        wavemaker: Wavemaker {
-            iopt_wavemaker: 0,
-            paddles: Vec::new(),
-            dialect,
-        },
-        obstacle: Obstacle {
-            iopt_obst: 0,
-            rectangles: Vec::new(),
-            dialect,
-        },
+        gate: out_gate,
+        wavemaker: out_wave,
+        obstacle: out_obst,
         tsunami: TsunamiLandslide {
             iopt_raichlen_wedge: 0,
             bslope: None,
             dialect,
         },
-        floating: FloatingBodies {
-            iopt_floating_bodies: 0,
-            nbfm: nbfm as i32,
-            bodies: Vec::new(),
-            dim: Dim::Two,
-            dialect,
-        },
+        floating: out_fb,
+        normals: normals.flatten(),
         restart,
         log,
     })
@@ -437,6 +650,9 @@ impl Generated {
         self.floating.write(&dir.join("Floating_Bodies.txt"))?;
         if let Some(r) = &self.restart {
             r.write(&dir.join("RESTART"))?;
+        }
+        if let Some(n) = &self.normals {
+            n.write(&dir.join("NORMALS.init"))?;
         }
         Ok(())
     }

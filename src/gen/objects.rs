@@ -67,3 +67,154 @@ pub(crate) fn rect_obstacle(
         }
     }
 }
+
+/// Paddle x position at height z. SPHysics: `X_extra` (ALGORITHMS.md §24.4, §24.6).
+///
+/// Type 1 (piston): the centre. Type 2 (piston-flap): the paddle leans about a pivot
+/// `flap_length` under the bed, `X_c + ½(1 + (z − SWL)/(flap + SWL))·stroke`, with the
+/// REAL(4) inputs and `flap + SWL` summed in REAL(4) (that reproduces the case 3 IPART).
+/// Type 3 (prescribed): the first x of the motion file.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PaddleShape {
+    pub paddle_type: i32,
+    pub x_centre: f32,
+    pub swl: f32,
+    pub flap: f32,
+    pub stroke: f32,
+    pub x_start_3: f32,
+}
+
+impl PaddleShape {
+    pub fn x_at(&self, z: f64) -> f64 {
+        match self.paddle_type {
+            2 => {
+                let lever = f64::from(self.flap + self.swl);
+                f64::from(self.x_centre)
+                    + 0.5 * (1.0 + (z - f64::from(self.swl)) / lever) * f64::from(self.stroke)
+            }
+            3 => f64::from(self.x_start_3),
+            _ => f64::from(self.x_centre),
+        }
+    }
+}
+
+/// Wavemaker particles: repulsive, one column with the left-wall pointer convention; DBC, an
+/// inner column above ZZmin and an outer column half a spacing toward the fluid.
+pub(crate) fn wavemaker(b: &mut Builder, c: &Consts, shape: &PaddleShape, z: [f64; 2]) {
+    let [dx, _, dz] = c.d;
+    let (k0, k1) = (nint(z[0] / dz), nint(z[1] / dz));
+    if c.bc == 1 {
+        let pts: Vec<_> = (k0..=k1)
+            .map(|k| {
+                let zk = k as f64 * dz;
+                [shape.x_at(zk), 0.0, zk]
+            })
+            .collect();
+        super::walls::run(b, &pts, super::walls::Pointers::Reverse);
+    } else {
+        for k in k0..=k1 {
+            let zk = k as f64 * dz;
+            let x = shape.x_at(zk);
+            if zk > z[0] {
+                b.boundary([x, 0.0, zk]);
+            }
+            if k < k1 {
+                b.boundary([x + 0.5 * dx, 0.0, (k as f64 + 0.5) * dz]);
+            }
+        }
+    }
+}
+
+/// Gate particles: `(X, k dz)` and `(X + ½dx, (k + ½)dz)` interleaved, the outer one only
+/// below the top (checked against the case 2 IPART). In 3D each y line of the gate.
+pub(crate) fn gate(b: &mut Builder, c: &Consts, x: f64, y: [f64; 2], z: [f64; 2]) {
+    let [dx, dy, dz] = c.d;
+    let (k0, k1) = (nint(z[0] / dz), nint(z[1] / dz));
+    let (j0, j1) = if c.dim == Dim::Three {
+        (nint(y[0] / dy), nint(y[1] / dy))
+    } else {
+        (0, 0)
+    };
+    for j in j0..=j1 {
+        let yj = j as f64 * dy;
+        for k in k0..=k1 {
+            b.boundary([x, yj, k as f64 * dz]);
+            if k < k1 {
+                b.boundary([x + 0.5 * dx, yj + 0.5 * dy, (k as f64 + 0.5) * dz]);
+            }
+        }
+    }
+}
+
+/// An interior wall (2D): DBC-style double layer `(X, k dz)` and `(X + ½dx, (k + ½)dz)`
+/// from the bed to `Zwall`, whatever the boundary type (ALGORITHMS.md §24.6).
+pub(crate) fn interior_wall(b: &mut Builder, c: &Consts, x: f64, ztop: f64) {
+    let [dx, _, dz] = c.d;
+    let k1 = nint(ztop / dz);
+    for k in 0..=k1 {
+        b.boundary([x, 0.0, k as f64 * dz]);
+    }
+    for k in 0..k1 {
+        b.boundary([x + 0.5 * dx, 0.0, (k as f64 + 0.5) * dz]);
+    }
+}
+
+/// A floating square (2D): one layer per side, left (upward), top, right (downward), bottom,
+/// corners duplicated, positions accumulated in REAL(4) steps from the bottom-left corner
+/// (the case 6 IPART shows the single-precision drift), rotated by the body angle about the
+/// centre of gravity; particle velocities U − Ω(z − z_c), W + Ω(x − x_c).
+pub(crate) struct Square {
+    pub corner: [f32; 2],
+    pub dims: [f32; 2],
+    pub centre: [f32; 2],
+    pub velocity: [f32; 2],
+    pub angle_deg: f32,
+    pub omega: f32,
+}
+
+pub(crate) fn floating_square(b: &mut Builder, c: &Consts, s: &Square) {
+    let (dx, dz) = (c.d[0] as f32, c.d[2] as f32);
+    let nx = nint(f64::from(s.dims[0]) / c.d[0]);
+    let nz = nint(f64::from(s.dims[1]) / c.d[2]);
+    let mut pts: Vec<[f32; 2]> = Vec::new();
+    let (mut x, mut z) = (s.corner[0], s.corner[1]);
+    for k in 0..=nz {
+        pts.push([x, z]);
+        if k < nz {
+            z += dz;
+        }
+    }
+    for i in 0..=nx {
+        pts.push([x, z]);
+        if i < nx {
+            x += dx;
+        }
+    }
+    for k in 0..=nz {
+        pts.push([x, z]);
+        if k < nz {
+            z -= dz;
+        }
+    }
+    for i in 0..=nx {
+        pts.push([x, z]);
+        if i < nx {
+            x -= dx;
+        }
+    }
+    let a = (f64::from(s.angle_deg)).to_radians();
+    let (sa, ca) = (a.sin() as f32, a.cos() as f32);
+    for p in pts {
+        let (rx, rz) = (p[0] - s.centre[0], p[1] - s.centre[1]);
+        let (x, z) = if s.angle_deg == 0.0 {
+            (p[0], p[1])
+        } else {
+            (s.centre[0] + rx * ca - rz * sa, s.centre[1] + rx * sa + rz * ca)
+        };
+        let u = s.velocity[0] - s.omega * (z - s.centre[1]);
+        let w = s.velocity[1] + s.omega * (x - s.centre[0]);
+        b.boundary([f64::from(x), 0.0, f64::from(z)]);
+        let last = b.len() - 1;
+        b.vel[last] = [f64::from(u), 0.0, f64::from(w)];
+    }
+}

@@ -1,0 +1,109 @@
+//! Acceptance (issue 3): the generator reproduces what SPHysicsgen wrote, byte for byte.
+
+mod common;
+
+use sphysics::case::parse::ParseOptions;
+use sphysics::case::Case;
+use sphysics::io::Dim;
+use std::path::Path;
+
+/// Generates `case_file` into a temp folder and compares every file of `gen_dir` that we
+/// write; returns the list of differences.
+fn compare(case_file: &Path, gen_dir: &Path, dim: Dim, skip_indat_records: &[usize]) -> Vec<String> {
+    let opts = ParseOptions { dim, ..Default::default() };
+    let case = Case::read(case_file, &opts).unwrap_or_else(|e| panic!("{e}"));
+    let g = match sphysics::gen::generate(&case) {
+        Ok(g) => g,
+        Err(e) => return vec![format!("{}: {e}", case_file.display())],
+    };
+    let out = std::env::temp_dir().join(format!(
+        "sphysics_gen_{}_{}",
+        std::process::id(),
+        case_file.file_stem().unwrap().to_string_lossy()
+    ));
+    g.write(&out).unwrap();
+    let mut diffs = Vec::new();
+    for f in [
+        "INDAT",
+        "IPART",
+        "matlabin",
+        "obstacle",
+        "wavemaker",
+        "gate",
+        "Tsunami_Landslide.txt",
+        "Floating_Bodies.txt",
+        "NORMALS.init",
+    ] {
+        let want = gen_dir.join(f);
+        if !want.exists() {
+            continue;
+        }
+        let a = std::fs::read_to_string(&want).unwrap();
+        let b = std::fs::read_to_string(out.join(f)).unwrap_or_default();
+        if a == b {
+            continue;
+        }
+        let al: Vec<&str> = a.lines().collect();
+        let bl: Vec<&str> = b.lines().collect();
+        let bad: Vec<usize> = (0..al.len().max(bl.len()))
+            .filter(|&k| al.get(k) != bl.get(k))
+            .filter(|&k| !(f == "INDAT" && skip_indat_records.contains(&(k + 1))))
+            .collect();
+        if bad.is_empty() {
+            continue;
+        }
+        let k = bad[0];
+        diffs.push(format!(
+            "{}: {f}: {} of {} lines differ (ours {} lines); first at line {}:\n  fortran: {:?}\n  ours:    {:?}",
+            gen_dir.display(),
+            bad.len(),
+            al.len(),
+            bl.len(),
+            k + 1,
+            al.get(k),
+            bl.get(k)
+        ));
+    }
+    let _ = std::fs::remove_dir_all(&out);
+    diffs
+}
+
+#[test]
+fn gen_2d_cases_are_byte_identical() {
+    let root = common::fixtures().join("sphysics2d");
+    let mut diffs = Vec::new();
+    for n in [1, 2, 3, 6, 7] {
+        let dir = root.join(format!("Case{n}"));
+        let case = dir.join(format!("case/Case{n}_short.txt"));
+        diffs.extend(compare(&case, &dir.join("gen"), Dim::Two, &[]));
+    }
+    assert!(diffs.is_empty(), "{}", diffs.join("\n"));
+}
+
+#[test]
+fn gen_2d_option_variants_are_byte_identical() {
+    let root = common::fixtures().join("sphysics2d_options");
+    let mut diffs = Vec::new();
+    let mut n = 0;
+    for v in std::fs::read_dir(&root).unwrap() {
+        let v = v.unwrap().path();
+        let id = v.file_name().unwrap().to_string_lossy().into_owned();
+        let case = v.join(format!("case/{id}_short.txt"));
+        if !case.exists() || !v.join("gen").is_dir() {
+            continue;
+        }
+        n += 1;
+        diffs.extend(compare(&case, &v.join("gen"), Dim::Two, &[]));
+    }
+    assert!(n >= 10, "only {n} variants");
+    assert!(diffs.is_empty(), "{}", diffs.join("\n"));
+}
+
+#[test]
+fn gen_3d_case5_is_byte_identical() {
+    // Records 30, 38 and 46 come from other run-control answers than Case5.txt's (see the
+    // fixture README); everything else must match.
+    let dir = common::fixtures().join("sphysics3d_case5");
+    let diffs = compare(&dir.join("Case5.txt"), &dir, Dim::Three, &[30, 38, 46]);
+    assert!(diffs.is_empty(), "{}", diffs.join("\n"));
+}
