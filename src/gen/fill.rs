@@ -18,6 +18,10 @@ pub(crate) struct Exclusions {
     pub paddles: Vec<PaddleShape>,
     /// Floating-body rectangles (x0, z0, x1, z1), enlarged by 0.99 spacing.
     pub bodies: Vec<[f64; 4]>,
+    /// Nothing under a trapezoid: clearance 0.75dz over the face toward the paddle and the
+    /// top (the case 7 IPART pins 0.75 there), 1.25dz over the far face (ALGORITHMS.md
+    /// §24.4; no fixture reaches it).
+    pub trapezoids: Vec<super::objects::Trapezoid>,
 }
 
 impl Exclusions {
@@ -27,6 +31,10 @@ impl Exclusions {
             || self.bodies.iter().any(|r| {
                 x >= r[0] - 0.99 * dx && x <= r[2] + 0.99 * dx && z >= r[1] - 0.99 * dz
                     && z <= r[3] + 0.99 * dz
+            })
+            || self.trapezoids.iter().any(|t| match t.surface(x) {
+                Some((zs, far_face)) => z <= zs + if far_face { 1.25 * dz } else { 0.75 * dz },
+                None => false,
             })
     }
 }

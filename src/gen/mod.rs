@@ -303,7 +303,14 @@ pub fn generate(case: &Case) -> Result<Generated> {
                     ],
                 });
             }
-            ObstacleSpec::Trapezoid { .. } => return Err(unsupported(case, "trapezoids")),
+            ObstacleSpec::Trapezoid { points, .. } => {
+                if dim == Dim::Three {
+                    return Err(unsupported(case, "3D trapezoids"));
+                }
+                let t = objects::Trapezoid::new(points, c.d[0]);
+                objects::trapezoid(&mut bld, &c, &t);
+                excl.trapezoids.push(t);
+            }
         }
     }
     let nbf = bld.len();

@@ -204,17 +204,132 @@ pub(crate) fn floating_square(b: &mut Builder, c: &Consts, s: &Square) {
     }
     let a = (f64::from(s.angle_deg)).to_radians();
     let (sa, ca) = (a.sin() as f32, a.cos() as f32);
-    for p in pts {
-        let (rx, rz) = (p[0] - s.centre[0], p[1] - s.centre[1]);
-        let (x, z) = if s.angle_deg == 0.0 {
-            (p[0], p[1])
+    let side = (nz + 1) as usize;
+    let top = (nx + 1) as usize;
+    let mut start = 0;
+    for len in [side, top, side, top] {
+        let mut run_pts = Vec::with_capacity(len);
+        let mut vels = Vec::with_capacity(len);
+        for p in &pts[start..start + len] {
+            let (rx, rz) = (p[0] - s.centre[0], p[1] - s.centre[1]);
+            let (x, z) = if s.angle_deg == 0.0 {
+                (p[0], p[1])
+            } else {
+                (s.centre[0] + rx * ca - rz * sa, s.centre[1] + rx * sa + rz * ca)
+            };
+            let u = s.velocity[0] - s.omega * (z - s.centre[1]);
+            let w = s.velocity[1] + s.omega * (x - s.centre[0]);
+            run_pts.push([f64::from(x), 0.0, f64::from(z)]);
+            vels.push([f64::from(u), 0.0, f64::from(w)]);
+        }
+        let first = b.len();
+        super::walls::run(b, &run_pts, super::walls::Pointers::Forward);
+        for (k, v) in vels.into_iter().enumerate() {
+            b.vel[first + k] = v;
+        }
+        start += len;
+    }
+}
+
+/// A trapezoid obstacle (2D): its seaward face, flat top and landward face, each a run of
+/// boundary particles on the x grid between the snapped corner abscissae (corners
+/// duplicated). The face slopes are REAL(4) quotients of the REAL(4) corner coordinates; the
+/// top height is the seaward face's last height rounded to REAL(4); the landward face starts
+/// from that height at the REAL(4) top-end abscissa (all checked digit for digit against the
+/// case 7 IPART). DBC adds a second layer offset by (+½dx, +½dz) (ALGORITHMS.md §24.6,
+/// inferred: no fixture).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Trapezoid {
+    /// x of the four corners (start, top start, top end, end) as snapped grid indices.
+    pub i: [i64; 4],
+    pub xs: f32,
+    pub zs: f32,
+    pub s1: f32,
+    pub ztop: f32,
+    pub xf: f32,
+    pub s2: f32,
+    pub dx: f64,
+}
+
+impl Trapezoid {
+    pub fn new(points: &[[f64; 2]; 4], dx: f64) -> Self {
+        let p: Vec<[f32; 2]> = points.iter().map(|q| [q[0] as f32, q[1] as f32]).collect();
+        let i = [
+            nint(f64::from(p[0][0]) / dx),
+            nint(f64::from(p[1][0]) / dx),
+            nint(f64::from(p[2][0]) / dx),
+            nint(f64::from(p[3][0]) / dx),
+        ];
+        let s1 = (p[1][1] - p[0][1]) / (p[1][0] - p[0][0]);
+        let s2 = (p[3][1] - p[2][1]) / (p[3][0] - p[2][0]);
+        let (xs, zs) = (p[0][0], p[0][1]);
+        let ztop = (f64::from(zs) + (i[1] as f64 * dx - f64::from(xs)) * f64::from(s1)) as f32;
+        Self {
+            i,
+            xs,
+            zs,
+            s1,
+            ztop,
+            xf: p[2][0],
+            s2,
+            dx,
+        }
+    }
+
+    /// Surface height on the seaward face at x.
+    pub fn z1(&self, x: f64) -> f64 {
+        f64::from(self.zs) + (x - f64::from(self.xs)) * f64::from(self.s1)
+    }
+
+    /// Surface height on the landward face at x.
+    pub fn z2(&self, x: f64) -> f64 {
+        f64::from(self.ztop) + (x - f64::from(self.xf)) * f64::from(self.s2)
+    }
+
+    /// The surface height at x and whether x is on the far (landward) face (None outside).
+    pub fn surface(&self, x: f64) -> Option<(f64, bool)> {
+        let dx = self.dx;
+        let [a, b, c, d] = self.i.map(|i| i as f64 * dx);
+        if x < a || x > d {
+            None
+        } else if x <= b {
+            Some((self.z1(x), false))
+        } else if x <= c {
+            Some((f64::from(self.ztop), false))
         } else {
-            (s.centre[0] + rx * ca - rz * sa, s.centre[1] + rx * sa + rz * ca)
-        };
-        let u = s.velocity[0] - s.omega * (z - s.centre[1]);
-        let w = s.velocity[1] + s.omega * (x - s.centre[0]);
-        b.boundary([f64::from(x), 0.0, f64::from(z)]);
-        let last = b.len() - 1;
-        b.vel[last] = [f64::from(u), 0.0, f64::from(w)];
+            Some((self.z2(x), true))
+        }
+    }
+}
+
+/// Places a trapezoid's particles.
+pub(crate) fn trapezoid(b: &mut Builder, c: &Consts, t: &Trapezoid) {
+    let dx = c.d[0];
+    let faces: [Vec<[f64; 3]>; 3] = [
+        (t.i[0]..=t.i[1])
+            .map(|i| {
+                let x = i as f64 * dx;
+                [x, 0.0, t.z1(x)]
+            })
+            .collect(),
+        (t.i[1]..=t.i[2])
+            .map(|i| [i as f64 * dx, 0.0, f64::from(t.ztop)])
+            .collect(),
+        (t.i[2]..=t.i[3])
+            .map(|i| {
+                let x = i as f64 * dx;
+                [x, 0.0, t.z2(x)]
+            })
+            .collect(),
+    ];
+    for f in &faces {
+        super::walls::run(b, f, super::walls::Pointers::Forward);
+    }
+    if c.bc == 2 {
+        for f in &faces {
+            for p in f {
+                b.boundary([p[0] + 0.5 * dx, 0.0, p[2] + 0.5 * c.d[2]]);
+            }
+        }
     }
 }
