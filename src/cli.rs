@@ -5,6 +5,7 @@ use crate::fortran::unformatted::Endian;
 use crate::io::part::Particles;
 use crate::io::Dim;
 use clap::{Parser, Subcommand, ValueEnum};
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 /// sphysics — a Rust drop-in replacement for SPHysics v2.2 (2D/3D) plus the Gabreil et al.
@@ -32,6 +33,23 @@ pub enum Command {
         #[arg(long)]
         strict: bool,
     },
+    /// Generate a case like SPHysicsgen_2D/3D: read a Case file (the answers SPHysicsgen asks
+    /// for) and write INDAT, IPART, matlabin, obstacle, wavemaker, gate,
+    /// Tsunami_Landslide.txt, Floating_Bodies.txt (and NORMALS.init, RESTART when the case
+    /// needs them). Prints the prompt/answer transcript on stdout like the original.
+    Gen {
+        /// Which generator's question flow to follow (SPHysicsgen_2D or SPHysicsgen_3D).
+        #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+        dim: u8,
+        /// The Case file; `-` or nothing reads standard input, like `SPHysicsgen_2D < Case1.txt`.
+        case_file: Option<PathBuf>,
+        /// Output folder (default: the current folder, like the original).
+        #[arg(short, long, default_value = ".")]
+        output: PathBuf,
+        /// 3D only: whether floating-body blocks start with a type answer (auto, yes, no).
+        #[arg(long, value_enum, default_value_t = FbTypeArg::Auto)]
+        fbtype: FbTypeArg,
+    },
     /// Convert a particle file (IPART / PART_nnnn / DETPART_nnnn / EPART) between the legacy
     /// text format and the binary (Fortran unformatted sequential) variant.
     Convert {
@@ -49,6 +67,17 @@ pub enum Command {
         #[arg(long)]
         time: Option<f64>,
     },
+}
+
+/// The 3D floating-body type question (FORMATS.md §8.3 N1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FbTypeArg {
+    /// A body block whose first line holds one integer starts with the type answer.
+    Auto,
+    /// Every body block starts with the type answer.
+    Yes,
+    /// No body block has a type answer.
+    No,
 }
 
 /// Particle file formats.
@@ -78,6 +107,42 @@ fn read_particles_any(path: &Path) -> Result<(Particles, f64)> {
     Ok((Particles::parse(path, &text, None::<Dim>)?, f64::NAN))
 }
 
+/// Generates a case (the `gen` subcommand and the SPHysicsgen_2D/3D binaries).
+pub fn run_gen(dim: u8, case_file: Option<&Path>, output: &Path, fbtype: FbTypeArg) -> Result<()> {
+    use crate::case::parse::{parse_case, FbType, ParseOptions};
+    let opts = ParseOptions {
+        dim: if dim == 3 { Dim::Three } else { Dim::Two },
+        fbtype: match fbtype {
+            FbTypeArg::Auto => FbType::Auto,
+            FbTypeArg::Yes => FbType::Yes,
+            FbTypeArg::No => FbType::No,
+        },
+    };
+    let case = match case_file {
+        Some(p) if p != Path::new("-") => crate::case::Case::read(p, &opts)?,
+        _ => {
+            let mut text = String::new();
+            std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
+                .map_err(|e| Error::io("<stdin>", e))?;
+            parse_case(Path::new("<stdin>"), &text, &opts)?
+        }
+    };
+    for w in &case.warnings {
+        eprintln!("{w}");
+    }
+    let g = crate::gen::generate(&case)?;
+    g.write(output)?;
+    // The transcript goes to stdout; a closed pipe (`| head`) is not an error.
+    let mut out = std::io::stdout().lock();
+    for line in crate::case::transcript::render(&case, &g.log) {
+        if writeln!(out, "{line}").is_err() {
+            return Ok(());
+        }
+    }
+    let _ = writeln!(out, " Generated np = {} particles", g.particles.len());
+    Ok(())
+}
+
 /// Runs a parsed command line; returns the process exit code.
 pub fn run(cli: Cli) -> Result<i32> {
     match cli.command {
@@ -93,6 +158,15 @@ pub fn run(cli: Cli) -> Result<i32> {
                     return Ok(3);
                 }
             }
+            Ok(0)
+        }
+        Command::Gen {
+            dim,
+            case_file,
+            output,
+            fbtype,
+        } => {
+            run_gen(dim, case_file.as_deref(), &output, fbtype)?;
             Ok(0)
         }
         Command::Convert {

@@ -9,6 +9,7 @@
 //! it (`as f32`) where that changes digits, and says so.
 
 pub mod parse;
+pub mod transcript;
 
 use crate::fortran::ld_read::Warning;
 use crate::io::Dim;

@@ -105,7 +105,12 @@ impl Case {
         let text = String::from_utf8(bytes).map_err(|e| {
             let pos = e.utf8_error().valid_up_to();
             let b = e.as_bytes()[pos];
-            binary_error(path, e.as_bytes(), pos, format!("byte 0x{b:02x} (not UTF-8)"))
+            binary_error(
+                path,
+                e.as_bytes(),
+                pos,
+                format!("byte 0x{b:02x} (not UTF-8)"),
+            )
         })?;
         parse_case(path, &text, opts)
     }
@@ -229,8 +234,7 @@ const Q_TRAP_END: &str = "(x,z)-finish of trapezoid";
 const Q_TRAP_Y: &str = "YYMin, YYmax of trapezoid";
 const Q_OBST_ANOTHER: &str = "Add another obstacle (1 yes)";
 const Q_WM_ADD: &str = "Add wavemaker (1 yes)";
-const Q_WM_TYPE: &str =
-    "Paddle type (1 Piston, 2 Piston-flap, 3 Piston with prescribed motion)";
+const Q_WM_TYPE: &str = "Paddle type (1 Piston, 2 Piston-flap, 3 Piston with prescribed motion)";
 const Q_WM_X: &str = "X_PaddleCentre";
 const Q_WM_SWL: &str = "paddle_SWL";
 const Q_WM_FLAP: &str = "flap_length (distance of pivot point under bed)";
@@ -249,7 +253,10 @@ const Q_GATE_ADD: &str = "Add gate (1 yes)";
 const Q_GATE_X: &str = "Gate position in X (Xgate)";
 const Q_GATE_Y: &str = "Gate YMin, YMax";
 const Q_GATE_Z: &str = "Gate height ZMin, ZMax";
-const Q_GATE_V: [&str; 2] = ["Gate velocity VXgate, VZgate", "Gate velocity VXgate, VYgate, VZgate"];
+const Q_GATE_V: [&str; 2] = [
+    "Gate velocity VXgate, VZgate",
+    "Gate velocity VXgate, VYgate, VZgate",
+];
 const Q_GATE_T: &str = "Gate start time (tgate)";
 const Q_GATE_ANOTHER: &str = "Add new gate (1 yes)";
 const Q_WEDGE_ADD: &str = "Add sliding Raichlen wedge (1 yes)";
@@ -258,7 +265,7 @@ const Q_WEDGE_SW: &str = "Wedge specific weight";
 const Q_WEDGE_SIZE: &str = "block_length, block_height, block_width";
 const Q_WEDGE_D: [&str; 2] = ["Block dxW, dzW", "Block dxW, dyW, dzW"];
 const Q_BODY_ADD: &str = "Add floating body (1 yes)";
-const Q_BODY_TYPE: &str = "Type of floating object (1 Square, 2 Antifer, 3 Other)";
+const Q_BODY_TYPE: &str = "Type of floating object (1 Square, 2 Antifer)";
 const Q_BODY_DIMS: [&str; 2] = [
     "Floating body X & Z dimensions",
     "Floating body X, Y & Z dimensions",
@@ -340,11 +347,23 @@ impl Ans {
     }
 }
 
-/// A code answer: its value and location.
+/// An INTEGER answer: its value, location, and whether the file gave a null value.
 struct Code {
     value: i32,
     loc: Location,
     line: usize,
+    null: bool,
+}
+
+impl Code {
+    /// The answer as found in the file, for messages.
+    fn found(&self) -> String {
+        if self.null {
+            "a null value (empty field or '/'), which keeps the default 0".to_string()
+        } else {
+            self.value.to_string()
+        }
+    }
 }
 
 struct Parser<'o> {
@@ -380,6 +399,15 @@ impl<'o> Parser<'o> {
         self.rd.loc(it.line, Some(it.column))
     }
 
+    /// The line of the last answer to question `id` (0 if none).
+    fn line_of(&self, id: &str) -> usize {
+        self.transcript
+            .iter()
+            .rev()
+            .find(|a| a.question == id)
+            .map_or(0, |a| a.line)
+    }
+
     fn warn(&mut self, location: Location, message: String) {
         self.warnings.push(Warning { location, message });
     }
@@ -399,7 +427,26 @@ impl<'o> Parser<'o> {
             .map(|(n, &(_, k))| (n.as_str(), k))
             .collect();
         let result = self.rd.read(&fields);
-        self.warnings.extend(self.rd.take_warnings());
+        let mut warnings = self.rd.take_warnings();
+        if vars.len() > 1 {
+            // The reader lists every variable by its field name; name them once instead.
+            let full = names.join(", ");
+            let short = vars.iter().map(|v| v.0).collect::<Vec<_>>().join(", ");
+            for w in &mut warnings {
+                w.message = w
+                    .message
+                    .replace(&format!("({full})"), &format!("{text} ({short})"));
+            }
+            if let Err(Error::Parse(p)) = &result {
+                let mut p = p.clone();
+                for (n, v) in names.iter().zip(vars) {
+                    p.expected = p.expected.replace(n.as_str(), v.0);
+                }
+                self.warnings.extend(warnings);
+                return Err(Error::Parse(p));
+            }
+        }
+        self.warnings.extend(warnings);
         let items = result?;
         let values = items
             .iter()
@@ -425,6 +472,7 @@ impl<'o> Parser<'o> {
             value: a.int(0),
             loc: self.loc(&a.items[0]),
             line: a.items[0].line,
+            null: a.items[0].value.is_none(),
         })
     }
 
@@ -444,7 +492,12 @@ impl<'o> Parser<'o> {
     }
 
     /// An (x, y, z) answer: 3 values in 3D, (x, z) in 2D with y = 0.
-    fn xyz(&mut self, id: &'static str, texts: [&'static str; 2], names: [&str; 3]) -> Result<[f64; 3]> {
+    fn xyz(
+        &mut self,
+        id: &'static str,
+        texts: [&'static str; 2],
+        names: [&str; 3],
+    ) -> Result<[f64; 3]> {
         let text = self.t(texts);
         if self.three() {
             self.reals(id, text, names)
@@ -470,7 +523,7 @@ impl<'o> Parser<'o> {
                     "{} (SPHysicsgen stops on any other {what})",
                     list_codes(allowed)
                 ),
-                c.value.to_string(),
+                c.found(),
             ));
         }
         Ok(c)
@@ -579,7 +632,12 @@ impl<'o> Parser<'o> {
             c.ndt_filter_perform = self.int("ndt_filter_perform", Q_FILTER_NDT)?.value;
         }
         c.kernel_correction = self
-            .code("kernel_correction", Q_CORRECTION, CORRECTIONS, "kernel correction")?
+            .code(
+                "kernel_correction",
+                Q_CORRECTION,
+                CORRECTIONS,
+                "kernel correction",
+            )?
             .value;
         self.viscosity(c)?;
         c.vorticity = self.int("vorticity", Q_VORTICITY)?.value;
@@ -614,8 +672,11 @@ impl<'o> Parser<'o> {
             return Err(Error::parse(
                 d.loc,
                 Q_DBC,
-                "1 (or 0, which means 1) with the Verlet algorithm (SPHysicsgen stops: \
-                 Verlet needs the DBC correction every step)",
+                format!(
+                    "1 (or 0, which means 1) with the Verlet algorithm (line {}) (SPHysicsgen \
+                     stops: Verlet needs the DBC correction every step)",
+                    self.line_of("algorithm")
+                ),
                 d.value.to_string(),
             ));
         }
@@ -732,7 +793,10 @@ impl<'o> Parser<'o> {
                 if a.value != 0 {
                     self.warn(
                         a.loc,
-                        format!("{text}: answer {} is taken as no (only 1 means yes)", a.value),
+                        format!(
+                            "{text}: answer {} is taken as no (only 1 means yes)",
+                            a.value
+                        ),
                     );
                 }
             }
@@ -764,13 +828,21 @@ impl<'o> Parser<'o> {
     }
 
     fn rectangle(&mut self, c: &Case) -> Result<ObstacleSpec> {
-        let kind = self.code("obstacle.kind", Q_OBST_KIND, OBSTACLE_KINDS, "kind of obstacle")?;
+        let kind = self.code(
+            "obstacle.kind",
+            Q_OBST_KIND,
+            OBSTACLE_KINDS,
+            "kind of obstacle",
+        )?;
         if kind.value == 1 && c.bc == 1 {
             return Err(Error::parse(
                 kind.loc,
                 Q_OBST_KIND,
-                "2 with repulsive boundary conditions (SPHysicsgen stops: a solid obstacle \
-                 needs dynamic boundary conditions, BC 2)",
+                format!(
+                    "2 with repulsive boundary conditions (line {}) (SPHysicsgen stops: a solid \
+                     obstacle needs dynamic boundary conditions, BC 2)",
+                    self.line_of("bc")
+                ),
                 "1",
             ));
         }
@@ -892,7 +964,12 @@ impl<'o> Parser<'o> {
         let name = match &it.value {
             Some(Value::Str(s)) if !s.is_empty() => s.clone(),
             Some(Value::Str(_)) => {
-                return Err(Error::parse(loc, Q_WM_FILE, "a file name", "an empty name ''"))
+                return Err(Error::parse(
+                    loc,
+                    Q_WM_FILE,
+                    "a file name",
+                    "an empty name ''",
+                ))
             }
             _ => {
                 return Err(Error::parse(
@@ -914,15 +991,14 @@ impl<'o> Parser<'o> {
         let looked = if self.dir.as_os_str().is_empty() || Path::new(&name).is_absolute() {
             "looked in the current folder".to_string()
         } else {
-            format!(
-                "looked in {} and in the current folder",
-                self.dir.display()
-            )
+            format!("looked in {} and in the current folder", self.dir.display())
         };
         // An undelimited name stops at a blank, comma or '/': say so when that cut it short.
         let line = self.rd.line_text(it.line);
         let quoted = line[it.column - 1..].starts_with(['\'', '"']);
-        let next = line[it.column - 1..].get(name.len()..).and_then(|s| s.chars().next());
+        let next = line[it.column - 1..]
+            .get(name.len()..)
+            .and_then(|s| s.chars().next());
         let hint = match next {
             Some(ch @ ('/' | ',')) if !quoted => format!(
                 "; an unquoted name ends at the first blank, comma or '/' (here the '{ch}'), \
@@ -1008,10 +1084,10 @@ impl<'o> Parser<'o> {
             }
             if t.value != 1 {
                 return Err(Error::parse(
-                    t.loc,
+                    t.loc.clone(),
                     Q_BODY_TYPE,
                     "1 (SPHysicsgen stops on any other floating body type)",
-                    t.value.to_string(),
+                    t.found(),
                 ));
             }
             1
@@ -1114,8 +1190,11 @@ impl<'o> Parser<'o> {
                 return Err(Error::parse(
                     self.loc(&items[k]),
                     format!("{Q_PERIODIC} [{axis}]"),
-                    "0 with the beach geometry (SPHysicsgen stops: a beach cannot be periodic \
-                     in X or Z)",
+                    format!(
+                        "0 with the beach geometry (line {}) (SPHysicsgen stops: a beach cannot \
+                         be periodic in X or Z)",
+                        self.line_of("geometry")
+                    ),
                     "1",
                 ));
             }
@@ -1125,9 +1204,7 @@ impl<'o> Parser<'o> {
         if wavemaker_added != 0 && wavemaker_added != 1 {
             self.warn(
                 wm.loc.clone(),
-                format!(
-                    "{Q_BEACH_WM}: answer {wavemaker_added} is taken as no (only 1 means yes)"
-                ),
+                format!("{Q_BEACH_WM}: answer {wavemaker_added} is taken as no (only 1 means yes)"),
             );
         }
         let obstacles = self.obstacles(c)?;
@@ -1245,11 +1322,8 @@ impl<'o> Parser<'o> {
     fn run_control(&mut self, c: &mut Case) -> Result<()> {
         [c.tmax, c.out] = self.reals("tmax_out", Q_TMAX_OUT, ["tmax", "out"])?;
         c.trec_ini = self.real("trec_ini", Q_TREC_INI)?;
-        [c.dtrec_det, c.t_sta_det, c.t_end_det] = self.reals(
-            "detail",
-            Q_DETAIL,
-            ["dtrec_det", "t_sta_det", "t_end_det"],
-        )?;
+        [c.dtrec_det, c.t_sta_det, c.t_end_det] =
+            self.reals("detail", Q_DETAIL, ["dtrec_det", "t_sta_det", "t_end_det"])?;
         let a = self.ask("dt", Q_DT, &[("dt", Kind::Real), ("ivar_dt", Kind::Int)])?;
         c.dt = a.real(0);
         c.ivar_dt = a.int(1);
@@ -1278,8 +1352,11 @@ impl<'o> Parser<'o> {
             return Err(Error::parse(
                 r.loc,
                 Q_RIEMANN,
-                "0 with artificial viscosity (SPHysicsgen stops: Riemann solvers need laminar \
-                 or SPS viscosity)",
+                format!(
+                    "0 with artificial viscosity (line {}) (SPHysicsgen stops: Riemann solvers \
+                     need laminar or SPS viscosity)",
+                    self.line_of("viscosity")
+                ),
                 r.value.to_string(),
             ));
         }

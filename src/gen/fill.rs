@@ -22,6 +22,8 @@ pub(crate) struct Exclusions {
     /// top (the case 7 IPART pins 0.75 there), 1.25dz over the far face (ALGORITHMS.md
     /// §24.4; no fixture reaches it).
     pub trapezoids: Vec<super::objects::Trapezoid>,
+    /// Nothing inside the sliding wedge: x in [xs − ¼dx, x_end + ¼dx], z ≤ top + ½dz.
+    pub wedge: Option<super::objects::Wedge>,
 }
 
 impl Exclusions {
@@ -31,6 +33,11 @@ impl Exclusions {
             || self.bodies.iter().any(|r| {
                 x >= r[0] - 0.99 * dx && x <= r[2] + 0.99 * dx && z >= r[1] - 0.99 * dz
                     && z <= r[3] + 0.99 * dz
+            })
+            || self.wedge.is_some_and(|w| {
+                x >= w.xs.min(w.x_face) - 0.25 * dx
+                    && x <= w.x_end + 0.25 * dx
+                    && z <= w.z_top + 0.5 * dz
             })
             || self.trapezoids.iter().any(|t| match t.surface(x) {
                 Some((zs, far_face)) => z <= zs + if far_face { 1.25 * dz } else { 0.75 * dz },

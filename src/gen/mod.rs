@@ -50,6 +50,8 @@ pub struct Generated {
     pub floating: FloatingBodies,
     /// RESTART (restart mode 2 only).
     pub restart: Option<Restart>,
+    /// Benchmark_4_initialPositions.dat (the sliding wedge only).
+    pub wedge_positions: Option<crate::io::wedge::WedgePositions>,
     /// NORMALS.init (repulsive boundaries only).
     pub normals: Option<crate::io::normals::Normals>,
     /// Diagnostics printed while generating (part of the transcript).
@@ -257,6 +259,7 @@ pub fn generate(case: &Case) -> Result<Generated> {
         dialect,
     };
     let mut excl = fill::Exclusions::default();
+    let mut beach_bed = None;
     let (obstacles, wavemakers, gates, bodies) = match &case.geometry {
         Geometry::Box(g) => {
             walls::box_walls(&mut bld, &c, g, &mut log);
@@ -272,7 +275,7 @@ pub fn generate(case: &Case) -> Result<Generated> {
             if dim == Dim::Three {
                 return Err(unsupported(case, "the 3D beach"));
             }
-            walls::beach_walls(&mut bld, &c, g, &mut log);
+            beach_bed = Some(walls::beach_walls(&mut bld, &c, g, &mut log));
             (&g.obstacles, &g.wavemakers, &g.gates, &g.bodies)
         }
         Geometry::External => return Err(unsupported(case, "the external geometry")),
@@ -399,9 +402,36 @@ pub fn generate(case: &Case) -> Result<Generated> {
             tgate: gt.tgate as f32,
         });
     }
-    if let Geometry::Beach(g) = &case.geometry {
-        if g.wedge.is_some() {
-            return Err(unsupported(case, "the sliding wedge"));
+    let mut tsunami = TsunamiLandslide {
+        iopt_raichlen_wedge: 0,
+        bslope: None,
+        dialect,
+    };
+    let mut wedge_positions = None;
+    if let (Geometry::Beach(g), Some(bed)) = (&case.geometry, beach_bed) {
+        if let Some(w) = &g.wedge {
+            if dim == Dim::Three {
+                return Err(unsupported(case, "the 3D sliding wedge"));
+            }
+            let dw = if case.bc == 1 { w.d } else { d };
+            let first = bld.len();
+            let wd = objects::wedge(
+                &mut bld,
+                &c,
+                f64::from(h_swl),
+                w.top_above_swl,
+                w.size,
+                dw,
+                bed.x_start,
+                bed.tan_beta,
+            );
+            excl.wedge = Some(wd);
+            tsunami.iopt_raichlen_wedge = 1;
+            tsunami.bslope = Some(bed.tan_beta as f32);
+            wedge_positions = Some(crate::io::wedge::WedgePositions {
+                x: bld.pos[first..].iter().map(|p| p[0]).collect(),
+                z: bld.pos[first..].iter().map(|p| p[2]).collect(),
+            });
         }
     }
     let nbfm = bld.len();
@@ -514,11 +544,8 @@ pub fn generate(case: &Case) -> Result<Generated> {
         gate: out_gate,
         wavemaker: out_wave,
         obstacle: out_obst,
-        tsunami: TsunamiLandslide {
-            iopt_raichlen_wedge: 0,
-            bslope: None,
-            dialect,
-        },
+        tsunami,
+        wedge_positions,
         floating: out_fb,
         normals: normals.flatten(),
         restart,
@@ -657,6 +684,9 @@ impl Generated {
         self.floating.write(&dir.join("Floating_Bodies.txt"))?;
         if let Some(r) = &self.restart {
             r.write(&dir.join("RESTART"))?;
+        }
+        if let Some(w) = &self.wedge_positions {
+            w.write(&dir.join("Benchmark_4_initialPositions.dat"))?;
         }
         if let Some(n) = &self.normals {
             n.write(&dir.join("NORMALS.init"))?;

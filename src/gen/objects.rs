@@ -333,3 +333,73 @@ pub(crate) fn trapezoid(b: &mut Builder, c: &Consts, t: &Trapezoid) {
         }
     }
 }
+
+/// The Raichlen sliding wedge (2D beach; ALGORITHMS.md §24.6, geometry inferred — no
+/// fixture): a right-angled block of length L and height H whose hypotenuse lies on the slope
+/// and whose top is `top` above the still-water level. Particles on its vertical (seaward)
+/// face at x = (int(xs/dxW) + 1)·dxW and on its top at z = (int(top/dzW) + 1)·dzW, on the
+/// wedge's own spacing; DBC adds a second layer half a spacing inside the block.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Wedge {
+    /// Seaward face x (snapped).
+    pub x_face: f64,
+    /// Top z (snapped).
+    pub z_top: f64,
+    /// Landward end of the top (where it meets the slope).
+    pub x_end: f64,
+    /// Seaward face x before snapping.
+    pub xs: f64,
+}
+
+/// Places the wedge's particles and returns its extent (for the fill exclusion).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn wedge(
+    b: &mut Builder,
+    c: &Consts,
+    h_swl: f64,
+    top_above_swl: f64,
+    size: [f64; 3],
+    dw: [f64; 3],
+    slope_x0: f64,
+    tan_beta: f64,
+) -> Wedge {
+    let top = h_swl + top_above_swl;
+    let bottom = top - size[1];
+    let xs = slope_x0 + bottom / tan_beta;
+    let (dxw, dzw) = (dw[0], dw[2]);
+    let x_face = ((xs / dxw) as i64 + 1) as f64 * dxw;
+    let z_top = ((top / dzw) as i64 + 1) as f64 * dzw;
+    let x_end = slope_x0 + z_top / tan_beta;
+    let z_slope = (x_face - slope_x0) * tan_beta;
+    let k0 = (z_slope / dzw) as i64 + 1;
+    let k1 = nint(z_top / dzw);
+    let face: Vec<[f64; 3]> = (k0..=k1).map(|k| [x_face, 0.0, k as f64 * dzw]).collect();
+    let n_top = ((x_end - x_face) / dxw) as i64;
+    let top_pts: Vec<[f64; 3]> = (1..=n_top)
+        .map(|i| [x_face + i as f64 * dxw, 0.0, z_top])
+        .collect();
+    if c.bc == 1 {
+        super::walls::run(b, &face, super::walls::Pointers::Forward);
+        super::walls::run(b, &top_pts, super::walls::Pointers::Forward);
+    } else {
+        for p in face.iter().chain(&top_pts) {
+            b.boundary(*p);
+        }
+        for p in &face {
+            if p[2] - 0.5 * dzw > (p[0] + 0.5 * dxw - slope_x0) * tan_beta {
+                b.boundary([p[0] + 0.5 * dxw, 0.0, p[2] - 0.5 * dzw]);
+            }
+        }
+        for p in &top_pts {
+            if z_top - 0.5 * dzw > (p[0] + 0.5 * dxw - slope_x0) * tan_beta {
+                b.boundary([p[0] + 0.5 * dxw, 0.0, z_top - 0.5 * dzw]);
+            }
+        }
+    }
+    Wedge {
+        x_face,
+        z_top,
+        x_end,
+        xs,
+    }
+}

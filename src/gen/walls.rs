@@ -224,9 +224,7 @@ pub(crate) fn beach_walls(
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct BeachBed {
     /// x where the slope starts (bed height 0 there).
-    #[allow(dead_code)]
     pub x_start: f64,
     /// tan β as SPHysicsgen holds it (REAL(4)).
-    #[allow(dead_code)]
     pub tan_beta: f64,
 }

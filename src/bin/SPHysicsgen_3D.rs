@@ -1,0 +1,13 @@
+//! Legacy entry point: `SPHysicsgen_3D < CaseN.txt` reads the answers from standard input
+//! and writes the generator's files into the current folder, like the Fortran program.
+#![allow(non_snake_case)]
+
+fn main() {
+    std::process::exit(sphysics::cli::main_with([
+        "SPHysicsgen_3D",
+        "gen",
+        "--dim",
+        "3",
+        "-",
+    ]));
+}
