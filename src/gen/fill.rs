@@ -16,8 +16,9 @@ use crate::io::Dim;
 pub(crate) struct Exclusions {
     /// Nothing behind a paddle: x ≤ X_extra(z) + ½dx.
     pub paddles: Vec<PaddleShape>,
-    /// Floating-body rectangles (x0, z0, x1, z1), enlarged by 0.99 spacing.
-    pub bodies: Vec<[f64; 4]>,
+    /// Floating-body boxes (x0, y0, z0, x1, y1, z1; y ignored in 2D), enlarged by 0.99
+    /// spacing.
+    pub bodies: Vec<[f64; 6]>,
     /// Nothing under a trapezoid: clearance 0.75dz over the face toward the paddle and the
     /// top (the case 7 IPART pins 0.75 there), 1.25dz over the far face (ALGORITHMS.md
     /// §24.4; no fixture reaches it).
@@ -27,12 +28,16 @@ pub(crate) struct Exclusions {
 }
 
 impl Exclusions {
-    fn excludes(&self, c: &Consts, x: f64, z: f64) -> bool {
-        let [dx, _, dz] = c.d;
+    fn excludes(&self, c: &Consts, x: f64, y: f64, z: f64) -> bool {
+        let [dx, dy, dz] = c.d;
+        let three = c.dim == Dim::Three;
         self.paddles.iter().any(|p| x <= p.x_at(z) + 0.5 * dx)
             || self.bodies.iter().any(|r| {
-                x >= r[0] - 0.99 * dx && x <= r[2] + 0.99 * dx && z >= r[1] - 0.99 * dz
-                    && z <= r[3] + 0.99 * dz
+                x >= r[0] - 0.99 * dx
+                    && x <= r[3] + 0.99 * dx
+                    && z >= r[2] - 0.99 * dz
+                    && z <= r[5] + 0.99 * dz
+                    && (!three || (y >= r[1] - 0.99 * dy && y <= r[4] + 0.99 * dy))
             })
             || self.wedge.is_some_and(|w| {
                 x >= w.xs.min(w.x_face) - 0.25 * dx
@@ -98,7 +103,7 @@ pub(crate) fn fill_part(
             let y1 = if three { ymin + (j - m_ini) as f64 * dy } else { 0.0 };
             for k in l_ini..=l_end {
                 let z1 = zinf + z0 + (k - l_ini) as f64 * dz;
-                if excl.excludes(c, x1, z1) {
+                if excl.excludes(c, x1, y1, z1) {
                     continue;
                 }
                 let hk2 = (x1 - n_ini as f64 * dx) * tb;

@@ -7,7 +7,9 @@
 //! them in REAL(8)); densities, pressures, masses, B and h in f32 (REAL(4)), with the same
 //! mixed-precision expression order where it changes printed digits.
 
+mod beach3d;
 mod fill;
+pub(crate) mod normals;
 mod objects;
 mod walls;
 
@@ -67,13 +69,20 @@ pub(crate) struct Builder {
     pub rho: Vec<f32>,
     pub p: Vec<f32>,
     pub m: Vec<f32>,
-    /// Repulsive-wall neighbour pointers (1-based i−1, i+1; 0 = default).
-    pub ptr: Vec<[i64; 2]>,
+    /// Repulsive-wall neighbour pointers (1-based i−1, i+1, and in 3D j−1, j+1; 0 =
+    /// default).
+    pub ptr: Vec<[i64; 4]>,
 }
 
 impl Builder {
     /// Adds a boundary particle with neighbour pointers.
     pub fn boundary_with(&mut self, x: [f64; 3], ptr: [i64; 2]) {
+        self.boundary(x);
+        *self.ptr.last_mut().expect("just pushed") = [ptr[0], ptr[1], 0, 0];
+    }
+
+    /// Adds a 3D boundary particle with its four neighbour pointers.
+    pub fn boundary_with4(&mut self, x: [f64; 3], ptr: [i64; 4]) {
         self.boundary(x);
         *self.ptr.last_mut().expect("just pushed") = ptr;
     }
@@ -86,7 +95,7 @@ impl Builder {
 
     /// Adds a boundary particle at rest (density and mass set later).
     pub fn boundary(&mut self, x: [f64; 3]) {
-        self.ptr.push([0, 0]);
+        self.ptr.push([0; 4]);
         self.pos.push(x);
         self.vel.push([0.0; 3]);
         self.rho.push(0.0);
@@ -96,7 +105,7 @@ impl Builder {
 
     /// Adds a fluid particle.
     pub fn fluid(&mut self, x: [f64; 3], v: [f64; 3], rho: f32, p: f32, m: f32) {
-        self.ptr.push([0, 0]);
+        self.ptr.push([0; 4]);
         self.pos.push(x);
         self.vel.push(v);
         self.rho.push(rho);
@@ -272,10 +281,15 @@ pub fn generate(case: &Case) -> Result<Generated> {
             (&g.obstacles, &g.wavemakers, &g.gates, &g.bodies)
         }
         Geometry::Beach(g) => {
-            if dim == Dim::Three {
-                return Err(unsupported(case, "the 3D beach"));
-            }
-            beach_bed = Some(walls::beach_walls(&mut bld, &c, g, &mut log));
+            beach_bed = Some(if dim == Dim::Three {
+                let b = beach3d::beach_walls(&mut bld, &c, g);
+                walls::BeachBed {
+                    x_start: b.x_start,
+                    tan_beta: b.tan_beta,
+                }
+            } else {
+                walls::beach_walls(&mut bld, &c, g, &mut log)
+            });
             (&g.obstacles, &g.wavemakers, &g.gates, &g.bodies)
         }
         Geometry::External => return Err(unsupported(case, "the external geometry")),
@@ -306,12 +320,13 @@ pub fn generate(case: &Case) -> Result<Generated> {
                     ],
                 });
             }
-            ObstacleSpec::Trapezoid { points, .. } => {
-                if dim == Dim::Three {
-                    return Err(unsupported(case, "3D trapezoids"));
-                }
+            ObstacleSpec::Trapezoid { points, y } => {
                 let t = objects::Trapezoid::new(points, c.d[0]);
-                objects::trapezoid(&mut bld, &c, &t);
+                if dim == Dim::Three {
+                    beach3d::trapezoid(&mut bld, &c, &t, *y);
+                } else {
+                    objects::trapezoid(&mut bld, &c, &t);
+                }
                 excl.trapezoids.push(t);
             }
         }
@@ -319,9 +334,6 @@ pub fn generate(case: &Case) -> Result<Generated> {
     let nbf = bld.len();
     log.push(format!(" No of B. Fixed Particles {:>11}", nbf));
     for w in wavemakers {
-        if dim == Dim::Three {
-            return Err(unsupported(case, "3D wavemakers"));
-        }
         let answer = w.frequencies.last().map_or(0.0, |f| f.amplitude_or_stroke) as f32;
         let stroke = if w.paddle_type == 1 {
             2.0 * answer
@@ -352,7 +364,11 @@ pub fn generate(case: &Case) -> Result<Generated> {
             x_start_3,
         };
         let first = bld.len() + 1;
-        objects::wavemaker(&mut bld, &c, &shape, w.z);
+        if dim == Dim::Three {
+            beach3d::wavemaker(&mut bld, &c, &shape, w.y, w.z);
+        } else {
+            objects::wavemaker(&mut bld, &c, &shape, w.z);
+        }
         excl.paddles.push(shape);
         out_wave.iopt_wavemaker = 1;
         out_wave.paddles.push(crate::io::wavemaker::Paddle {
@@ -410,13 +426,19 @@ pub fn generate(case: &Case) -> Result<Generated> {
     let mut wedge_positions = None;
     if let (Geometry::Beach(g), Some(bed)) = (&case.geometry, beach_bed) {
         if let Some(w) = &g.wedge {
-            if dim == Dim::Three {
-                return Err(unsupported(case, "the 3D sliding wedge"));
-            }
             let dw = if case.bc == 1 { w.d } else { d };
             let first = bld.len();
+            let mut scratch = Builder {
+                dim,
+                ..Default::default()
+            };
+            let target = if dim == Dim::Three {
+                &mut scratch
+            } else {
+                &mut bld
+            };
             let wd = objects::wedge(
-                &mut bld,
+                target,
                 &c,
                 f64::from(h_swl),
                 w.top_above_swl,
@@ -425,6 +447,20 @@ pub fn generate(case: &Case) -> Result<Generated> {
                 bed.x_start,
                 bed.tan_beta,
             );
+            if dim == Dim::Three {
+                beach3d::wedge(
+                    &mut bld,
+                    &c,
+                    &wd,
+                    dw,
+                    w.size[2],
+                    g.l[1],
+                    beach3d::Bed {
+                        x_start: bed.x_start,
+                        tan_beta: bed.tan_beta,
+                    },
+                );
+            }
             excl.wedge = Some(wd);
             tsunami.iopt_raichlen_wedge = 1;
             tsunami.bslope = Some(bed.tan_beta as f32);
@@ -438,7 +474,50 @@ pub fn generate(case: &Case) -> Result<Generated> {
     log.push(format!(" nbfm {:>12}", nbfm));
     for (k, body) in bodies.iter().enumerate() {
         if dim == Dim::Three {
-            return Err(unsupported(case, "3D floating bodies"));
+            let dims = body.dims.map(|v| f64::from(v as f32));
+            let corner = body.corner.map(|v| f64::from(v as f32));
+            let centre = [0, 1, 2].map(|a| corner[a] + 0.5 * dims[a] + body.cog_shift[a]);
+            let sw = body.specific_weight as f32;
+            let mass = rho0 * sw * (dims[0] * dims[1] * dims[2]) as f32;
+            let shift2 = body.cog_shift.iter().map(|s| s * s).sum::<f64>() as f32;
+            let inertia: Vec<f32> = [(1, 2), (0, 2), (0, 1)]
+                .iter()
+                .map(|&(a, b)| {
+                    mass * ((dims[a] * dims[a] + dims[b] * dims[b]) / 12.0) as f32 + mass * shift2
+                })
+                .collect();
+            beach3d::floating_box(
+                &mut bld,
+                &c,
+                corner,
+                dims,
+                centre,
+                body.velocity,
+                body.omega,
+            );
+            excl.bodies.push([
+                corner[0],
+                corner[1],
+                corner[2],
+                corner[0] + dims[0],
+                corner[1] + dims[1],
+                corner[2] + dims[2],
+            ]);
+            out_fb.iopt_floating_bodies = 1;
+            out_fb.bodies.push(crate::io::floating::Body {
+                index: k as i32 + 1,
+                mass,
+                inertia,
+                dims: dims.iter().map(|&v| v as f32).collect(),
+                density: rho0 * sw,
+                specific_weight: sw,
+                friction: body.friction as f32,
+                centre: centre.iter().map(|&v| crate::io::Real::single(v as f32)).collect(),
+                velocity: body.velocity.iter().map(|&v| v as f32).collect(),
+                omega: body.omega.iter().map(|&v| v as f32).collect(),
+                nb_fb: bld.len() as i32,
+            });
+            continue;
         }
         if body.body_type != 1 {
             return Err(unsupported(case, "antifer floating bodies"));
@@ -464,8 +543,10 @@ pub fn generate(case: &Case) -> Result<Generated> {
         objects::floating_square(&mut bld, &c, &sq);
         excl.bodies.push([
             f64::from(corner[0]),
+            0.0,
             f64::from(corner[1]),
             f64::from(corner[0] + xd),
+            0.0,
             f64::from(corner[1] + zd),
         ]);
         out_fb.iopt_floating_bodies = 1;

@@ -1,0 +1,212 @@
+//! The 3D generator beyond the box: beach walls, paddles, gates, trapezoids, floating boxes
+//! and the sliding wedge, for SPHysicsgen_3D cases (the guide's 3D test cases 3, 4, 6, 7).
+//!
+//! No SPHysicsgen_3D output exists for these (only the case-5 box), so everything here is the
+//! 2D rule swept in y, with the choices stated on each item; the particle counts are checked
+//! against closed-form counts in `tests/gen_3d_guide.rs`.
+//!
+//! Repulsive walls are planes of particles with four neighbour pointers (i−1, i+1 along the
+//! first in-plane axis t, j−1, j+1 along the second s, self at the edges) ordered so that
+//! n = t × s points into the fluid (guide §2.x: NORMALS 3D).
+
+use super::objects::{PaddleShape, Trapezoid};
+use super::{nint, tan_r4, Builder, Consts};
+use crate::case::BeachGeometry;
+
+/// Adds a plane of `na × nb` points `at(a, b)` (b fastest) with pointers: i along a when
+/// `t_is_a`, else along b; j along the other.
+pub(crate) fn plane(
+    bld: &mut Builder,
+    na: i64,
+    nb: i64,
+    t_is_a: bool,
+    at: &dyn Fn(i64, i64) -> [f64; 3],
+) {
+    let base = bld.len() as i64 + 1;
+    let idx = |a: i64, b: i64| base + a * nb + b;
+    for a in 0..na {
+        for b in 0..nb {
+            let (am, ap) = (idx((a - 1).max(0), b), idx((a + 1).min(na - 1), b));
+            let (bm, bp) = (idx(a, (b - 1).max(0)), idx(a, (b + 1).min(nb - 1)));
+            let ptr = if t_is_a { [am, ap, bm, bp] } else { [bm, bp, am, ap] };
+            bld.boundary_with4(at(a, b), ptr);
+        }
+    }
+}
+
+/// Where the slope starts and its tangent.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Bed {
+    pub x_start: f64,
+    pub tan_beta: f64,
+}
+
+/// 3D beach walls: front and back (unless periodic in y), left (unless a wavemaker replaces
+/// it), right (from the slope top), flat bed, slope — repulsive single planes or DBC
+/// staggered double planes.
+pub(crate) fn beach_walls(bld: &mut Builder, c: &Consts, g: &BeachGeometry) -> Bed {
+    let [dx, dy, dz] = c.d;
+    let n = nint(f64::from(g.l[0] as f32) / dx);
+    let m = nint(f64::from(g.l[1] as f32) / dy);
+    let l = nint(f64::from(g.l[2] as f32) / dz);
+    let tb = f64::from(tan_r4(g.slope_deg));
+    let vlx1 = f64::from(g.flat_length as f32);
+    let n1 = if c.bc == 1 {
+        (vlx1 / dx) as i64
+    } else {
+        nint(vlx1 / dx)
+    };
+    let n_start = if c.bc == 1 { n1 + 1 } else { n1 };
+    let bed = |i: i64| (i - n_start).max(0) as f64 * dx * tb;
+    let k0 = nint(bed(n) / dz);
+    let dbc = c.bc == 2;
+    // front (y = 0, n = +y: t along z, s along x) and back (n = −y: t along x, s along z)
+    if g.periodic[1] == 0 {
+        for (yw, yo, front) in [(0.0, -0.5 * dy, true), (m as f64 * dy, (m as f64 + 0.5) * dy, false)] {
+            plane(bld, n + 1, l + 1, !front, &|a, b| [a as f64 * dx, yw, b as f64 * dz]);
+            if dbc {
+                plane(bld, n, l + 1, !front, &|a, b| {
+                    [(a as f64 + 0.5) * dx, yo, (b as f64 - 0.5) * dz]
+                });
+            }
+        }
+    }
+    // left (n = +x: t along y, s along z), right (n = −x: t along z, s along y)
+    for (left, xw, xo, kk) in [(true, 0.0, -0.5 * dx, 0), (false, n as f64 * dx, (n as f64 + 0.5) * dx, k0)] {
+        if left && g.wavemaker_added == 1 {
+            continue;
+        }
+        plane(bld, m + 1, l - kk + 1, left, &|a, b| {
+            [xw, a as f64 * dy, (b + kk) as f64 * dz]
+        });
+        if dbc {
+            plane(bld, m, l - kk + 1, left, &|a, b| {
+                [xo, (a as f64 + 0.5) * dy, (b + kk) as f64 * dz - 0.5 * dz]
+            });
+        }
+    }
+    // bed: flat part then slope (n = +z: t along x, s along y)
+    let (f0, f1) = if dbc { (1, n1 - 1) } else { (0, n1) };
+    plane(bld, f1 - f0 + 1, m + 1, true, &|a, b| {
+        [(a + f0) as f64 * dx, b as f64 * dy, 0.0]
+    });
+    let (s0, s1) = if dbc { (n1 + 1, n - 1) } else { (n_start, n) };
+    plane(bld, s1 - s0 + 1, m + 1, true, &|a, b| {
+        let i = a + s0;
+        [i as f64 * dx, b as f64 * dy, bed(i)]
+    });
+    if dbc {
+        plane(bld, n, m, true, &|a, b| {
+            [(a as f64 + 0.5) * dx, (b as f64 + 0.5) * dy, bed(a) - 0.5 * dz]
+        });
+    }
+    Bed {
+        x_start: n_start as f64 * dx,
+        tan_beta: tb,
+    }
+}
+
+/// A 3D paddle: the 2D column at each y line between YYmin and YYmax (n = +x).
+pub(crate) fn wavemaker(bld: &mut Builder, c: &Consts, shape: &PaddleShape, y: [f64; 2], z: [f64; 2]) {
+    let [dx, dy, dz] = c.d;
+    let (j0, j1) = (nint(y[0] / dy), nint(y[1] / dy));
+    let (k0, k1) = (nint(z[0] / dz), nint(z[1] / dz));
+    plane(bld, j1 - j0 + 1, k1 - k0 + 1, true, &|a, b| {
+        let zk = (b + k0) as f64 * dz;
+        [shape.x_at(zk), (a + j0) as f64 * dy, zk]
+    });
+    if c.bc == 2 {
+        plane(bld, j1 - j0 + 1, k1 - k0, true, &|a, b| {
+            let zk = (b + k0) as f64 * dz;
+            [shape.x_at(zk) + 0.5 * dx, (a + j0) as f64 * dy + 0.5 * dy, zk + 0.5 * dz]
+        });
+    }
+}
+
+/// A 3D trapezoid: each 2D face swept over y (n up/outward: t along x, s along y).
+pub(crate) fn trapezoid(bld: &mut Builder, c: &Consts, t: &Trapezoid, y: [f64; 2]) {
+    let [dx, dy, _] = c.d;
+    let (j0, j1) = (nint(y[0] / dy), nint(y[1] / dy));
+    let nj = j1 - j0 + 1;
+    let faces: [(i64, i64, u8); 3] = [(t.i[0], t.i[1], 0), (t.i[1], t.i[2], 1), (t.i[2], t.i[3], 2)];
+    for (a0, a1, f) in faces {
+        plane(bld, a1 - a0 + 1, nj, true, &|a, b| {
+            let x = (a + a0) as f64 * dx;
+            let z = match f {
+                0 => t.z1(x),
+                1 => f64::from(t.ztop),
+                _ => t.z2(x),
+            };
+            [x, (b + j0) as f64 * dy, z]
+        });
+    }
+}
+
+/// A floating box (3D): every grid point on the surface of the box once (no duplicated edges,
+/// unlike the 2D square), x slowest then y then z; velocities from U, V, W and Ω × r.
+pub(crate) fn floating_box(
+    bld: &mut Builder,
+    c: &Consts,
+    corner: [f64; 3],
+    dims: [f64; 3],
+    centre: [f64; 3],
+    vel: [f64; 3],
+    omega: [f64; 3],
+) {
+    let n = [
+        nint(dims[0] / c.d[0]),
+        nint(dims[1] / c.d[1]),
+        nint(dims[2] / c.d[2]),
+    ];
+    for i in 0..=n[0] {
+        for j in 0..=n[1] {
+            for k in 0..=n[2] {
+                let surface = i == 0 || i == n[0] || j == 0 || j == n[1] || k == 0 || k == n[2];
+                if !surface {
+                    continue;
+                }
+                let x = [
+                    corner[0] + i as f64 * c.d[0],
+                    corner[1] + j as f64 * c.d[1],
+                    corner[2] + k as f64 * c.d[2],
+                ];
+                let r = [x[0] - centre[0], x[1] - centre[1], x[2] - centre[2]];
+                let v = [
+                    vel[0] + omega[1] * r[2] - omega[2] * r[1],
+                    vel[1] + omega[2] * r[0] - omega[0] * r[2],
+                    vel[2] + omega[0] * r[1] - omega[1] * r[0],
+                ];
+                bld.boundary(x);
+                let last = bld.len() - 1;
+                bld.vel[last] = v;
+            }
+        }
+    }
+}
+
+/// The 3D sliding wedge: the 2D wedge's face and top swept over the block width, centred in
+/// y (inferred).
+pub(crate) fn wedge(
+    bld: &mut Builder,
+    c: &Consts,
+    w2: &super::objects::Wedge,
+    dw: [f64; 3],
+    width: f64,
+    ly: f64,
+    bed: Bed,
+) {
+    let (dxw, dyw, dzw) = (dw[0], dw[1], dw[2]);
+    let y0 = 0.5 * (ly - width);
+    let nj = nint(width / dyw) + 1;
+    let z_slope = (w2.x_face - bed.x_start) * bed.tan_beta;
+    let k0 = (z_slope / dzw) as i64 + 1;
+    let k1 = nint(w2.z_top / dzw);
+    plane(bld, k1 - k0 + 1, nj, false, &|a, b| {
+        [w2.x_face, y0 + b as f64 * dyw, (a + k0) as f64 * dzw]
+    });
+    let n_top = ((w2.x_end - w2.x_face) / dxw) as i64;
+    plane(bld, n_top, nj, true, &|a, b| {
+        [w2.x_face + (a + 1) as f64 * dxw, y0 + b as f64 * dyw, w2.z_top]
+    });
+    let _ = c;
+}
