@@ -87,10 +87,10 @@ impl Builder {
         *self.ptr.last_mut().expect("just pushed") = ptr;
     }
 
-    /// NORMALS.init for the first `nb` particles (None until the normals module exists).
-    fn normals(&self, nb: usize) -> Option<crate::io::normals::Normals> {
-        let _ = nb;
-        None
+    /// NORMALS.init for the first `nb` particles (repulsive walls), from their positions and
+    /// neighbour pointers.
+    fn normals(&self, nb: usize, nbf: usize) -> crate::io::normals::Normals {
+        normals::normals_file(self.dim, &self.pos[..nb], &self.ptr[..nb], nbf)
     }
 
     /// Adds a boundary particle at rest (density and mass set later).
@@ -617,7 +617,7 @@ pub fn generate(case: &Case) -> Result<Generated> {
         ngrab: 0,
         dt: f64::from(case.dt as f32),
     });
-    let normals = (case.bc == 1).then(|| bld.normals(nb));
+    let normals = (case.bc == 1).then(|| bld.normals(nb, nbf));
     Ok(Generated {
         particles: bld.into_particles(),
         indat,
@@ -628,7 +628,7 @@ pub fn generate(case: &Case) -> Result<Generated> {
         tsunami,
         wedge_positions,
         floating: out_fb,
-        normals: normals.flatten(),
+        normals,
         restart,
         log,
     })

@@ -20,23 +20,26 @@
 //!
 //! * **Differences in REAL(4).** The noise on a straight slope, e.g. Case3 lines 385/386
 //!   (−0.73872097E-01 and −0.73871359E-01), is about 7e-7. Only differences of REAL(4)
-//!   positions near x ≈ 3.7 produce noise that large. Differences taken in REAL(8) and then
-//!   rounded match only 300 of Case3's 418 lines.
-//! * **Length and division in REAL(4).** A REAL(8) |D| matches 331/418 lines of Case3.
-//!   Multiplying by 1/|D| matches 373/418.
-//! * **Mirror in REAL(8).** With the mirror formed in REAL(4), every end line whose slope or
-//!   paddle is not axis-aligned comes out wrong: Case3 387, 388 and 418; Case6 487 and 518;
-//!   Case7 664, 687, 700 and 717. E.g. Case3 line 387, the top of the slope, gives
-//!   −0.73871359E-01 instead of −0.73872097E-01. The REAL(8) mirror reproduces all of them.
+//!   positions near x ≈ 3.7 produce noise that large. Differences of the REAL(8) positions
+//!   (rounded afterwards or not) match only 112 of Case3's 418 lines: the axis-aligned walls.
+//! * **Length and division in REAL(4).** With REAL(4) differences, the rest of the computation
+//!   must also be REAL(4). A REAL(8) |D| matches 331/418 lines of Case3. |D| and the division
+//!   both in REAL(8) match 304/418. Multiplying by 1/|D| matches 373/418.
+//! * **Mirror in REAL(8).** With the mirror formed in REAL(4) from REAL(4) positions, nine end
+//!   lines come out wrong: Case3 387, 388 and 418; Case6 487 and 518; Case7 664, 687, 700 and
+//!   717. E.g. Case3 line 387, the top of the slope, gives −0.73871359E-01 instead of
+//!   −0.73872097E-01. The other end lines happen to agree either way. The REAL(8) mirror
+//!   reproduces all of them.
 //! * **Signs.** The bottoms print `-0.00000000E+00` for xnb: this is −(+0)/|D|. The right wall
 //!   prints `0.00000000E+00` for znb (Dx = +0). The floating squares' faces follow the same rule.
 //! * **Not separable.** `D = r_next − r_prev` in one subtraction gives the same bits as
-//!   d_f + d_b on every fixture line, because all the subtractions are exact there (Sterbenz).
-//!   We follow §17.1's d_f + d_b.
+//!   d_f + d_b on every fixture line: the neighbours are close enough that the partial
+//!   differences are exact. We follow §17.1's d_f + d_b.
 //!
 //! With the generator's exact REAL(8) inputs, every line of the three fixtures is reproduced
 //! byte for byte. The unit tests below rebuild those inputs. The slope is
-//! `z = (i − N₁)·dx·tan(β)`, with REAL(4) β and REAL(4) `tan`. The piston-flap paddle sums
+//! `z = (i − N₁)·dx·tan(β)`, with REAL(4) β and REAL(4) `tan`; `(i − N₁)·(dx·tan β)` fits as
+//! well. The piston-flap paddle sums
 //! `flap_length + SWL` in REAL(4). The trapezoid uses a REAL(4) face slope and a REAL(4) top
 //! height.
 //!
@@ -44,7 +47,7 @@
 //!
 //! The guide's formula (§26), with the same precision rules: `t` from the i pointers and `s`
 //! from the j pointers, each normalised as above. Then `n = t × s` in REAL(4), not
-//! renormalised: it is a unit vector exactly when t ⟂ s.
+//! renormalised: it is a unit vector (to rounding) only when t ⟂ s.
 //!
 //! # Default pointers (§24.6)
 //!
@@ -250,6 +253,18 @@ pub(crate) fn normals_file_3d(
     }
 }
 
+/// `NORMALS.init` from a pointer table laid out as `[i−1, i+1, j−1, j+1]` per boundary
+/// particle (the generator's `Builder::ptr`; the j pointers are ignored in 2D). Dispatches to
+/// [`normals_file_2d`] or [`normals_file_3d`]. `pos` and `ptr` hold the nb boundary particles;
+/// `nbf` is the number of fixed ones.
+pub(crate) fn normals_file(dim: Dim, pos: &[[f64; 3]], ptr: &[[i64; 4]], nbf: usize) -> Normals {
+    let col = |c: usize| ptr.iter().map(|p| p[c]).collect::<Vec<i64>>();
+    match dim {
+        Dim::Two => normals_file_2d(pos, &col(0), &col(1), nbf),
+        Dim::Three => normals_file_3d(pos, &col(0), &col(1), &col(2), &col(3), nbf),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -385,6 +400,12 @@ mod tests {
         let prev: Vec<i64> = (0..nb).map(|k| file.pointers[4 * k + 2]).collect();
         let next: Vec<i64> = (0..nb).map(|k| file.pointers[4 * k + 3]).collect();
         let got = normals_file_2d(&pos, &prev, &next, indat.nbf as usize).to_text();
+        let table: Vec<[i64; 4]> = (0..nb).map(|k| [prev[k], next[k], 0, 0]).collect();
+        let via_table = normals_file(Dim::Two, &pos, &table, indat.nbf as usize).to_text();
+        assert!(
+            via_table == got,
+            "{case}: normals_file and normals_file_2d disagree"
+        );
         let bad: Vec<String> = got
             .lines()
             .zip(want.lines())
@@ -547,6 +568,8 @@ mod tests {
             assert_eq!([a[0], a[2]], *b);
         }
         let nf = normals_file_3d(&pos, &ptr[0], &ptr[1], &ptr[2], &ptr[3], 9);
+        let table: Vec<[i64; 4]> = (0..9).map(|k| [0, 1, 2, 3].map(|c| ptr[c][k])).collect();
+        assert_eq!(normals_file(Dim::Three, &pos, &table, 9), nf);
         let line = nf.to_text().lines().next().unwrap().to_string();
         assert_eq!(line.split_whitespace().count(), 18);
         assert_eq!(nf.pointers[..6], [1, 0, 1, 4, 1, 2]);
