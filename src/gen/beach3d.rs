@@ -142,8 +142,9 @@ pub(crate) fn trapezoid(bld: &mut Builder, c: &Consts, t: &Trapezoid, y: [f64; 2
     }
 }
 
-/// A floating box (3D): every grid point on the surface of the box once (no duplicated edges,
-/// unlike the 2D square), x slowest then y then z; velocities from U, V, W and Ω × r.
+/// A floating box (3D): its six faces as planes of particles with outward normals (edges
+/// and corners duplicated, as the 2D square duplicates its corners); velocities from U, V, W
+/// and Ω × r.
 pub(crate) fn floating_box(
     bld: &mut Builder,
     c: &Consts,
@@ -158,29 +159,40 @@ pub(crate) fn floating_box(
         nint(dims[1] / c.d[1]),
         nint(dims[2] / c.d[2]),
     ];
-    for i in 0..=n[0] {
-        for j in 0..=n[1] {
-            for k in 0..=n[2] {
-                let surface = i == 0 || i == n[0] || j == 0 || j == n[1] || k == 0 || k == n[2];
-                if !surface {
-                    continue;
-                }
-                let x = [
-                    corner[0] + i as f64 * c.d[0],
-                    corner[1] + j as f64 * c.d[1],
-                    corner[2] + k as f64 * c.d[2],
-                ];
-                let r = [x[0] - centre[0], x[1] - centre[1], x[2] - centre[2]];
-                let v = [
-                    vel[0] + omega[1] * r[2] - omega[2] * r[1],
-                    vel[1] + omega[2] * r[0] - omega[0] * r[2],
-                    vel[2] + omega[0] * r[1] - omega[1] * r[0],
-                ];
-                bld.boundary(x);
-                let last = bld.len() - 1;
-                bld.vel[last] = v;
-            }
-        }
+    let p = |i: i64, j: i64, k: i64| {
+        [
+            corner[0] + i as f64 * c.d[0],
+            corner[1] + j as f64 * c.d[1],
+            corner[2] + k as f64 * c.d[2],
+        ]
+    };
+    let first = bld.len();
+    // (axis a, axis b, fixed axis, fixed index, t along a?) with n = t × s outward.
+    let faces: [(usize, usize, usize, i64, bool); 6] = [
+        (0, 1, 2, 0, false),    // bottom: t = y, s = x → −z
+        (0, 1, 2, n[2], true),  // top: t = x, s = y → +z
+        (0, 2, 1, 0, true),     // front: t = x, s = z → −y
+        (0, 2, 1, n[1], false), // back: t = z, s = x → +y
+        (1, 2, 0, 0, false),    // left: t = z, s = y → −x
+        (1, 2, 0, n[0], true),  // right: t = y, s = z → +x
+    ];
+    for (a, b, f, fi, t_is_a) in faces {
+        plane(bld, n[a] + 1, n[b] + 1, t_is_a, &|ia, ib| {
+            let mut ijk = [0i64; 3];
+            ijk[a] = ia;
+            ijk[b] = ib;
+            ijk[f] = fi;
+            p(ijk[0], ijk[1], ijk[2])
+        });
+    }
+    for q in first..bld.len() {
+        let x = bld.pos[q];
+        let r = [x[0] - centre[0], x[1] - centre[1], x[2] - centre[2]];
+        bld.vel[q] = [
+            vel[0] + omega[1] * r[2] - omega[2] * r[1],
+            vel[1] + omega[2] * r[0] - omega[0] * r[2],
+            vel[2] + omega[0] * r[1] - omega[1] * r[0],
+        ];
     }
 }
 
