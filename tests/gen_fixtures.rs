@@ -9,8 +9,16 @@ use std::path::Path;
 
 /// Generates `case_file` into a temp folder and compares every file of `gen_dir` that we
 /// write; returns the list of differences.
-fn compare(case_file: &Path, gen_dir: &Path, dim: Dim, skip_indat_records: &[usize]) -> Vec<String> {
-    let opts = ParseOptions { dim, ..Default::default() };
+fn compare(
+    case_file: &Path,
+    gen_dir: &Path,
+    dim: Dim,
+    skip_indat_records: &[usize],
+) -> Vec<String> {
+    let opts = ParseOptions {
+        dim,
+        ..Default::default()
+    };
     let case = Case::read(case_file, &opts).unwrap_or_else(|e| panic!("{e}"));
     let g = match sphysics::gen::generate(&case) {
         Ok(g) => g,

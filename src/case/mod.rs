@@ -287,7 +287,7 @@ pub struct GateSpec {
 pub struct BodySpec {
     /// 1 square (box), 2 antifer. 3D files may omit the question (then 1).
     pub body_type: i32,
-    /// Square: X, Y (3D), Z dimensions. Antifer: bottom, top, height in [0], [1], [2].
+    /// Square: X, Y (3D), Z dimensions. Antifer: bottom, top, height in `dims[0..3]`.
     pub dims: [f64; 3],
     /// Specific weight (relative density).
     pub specific_weight: f64,
@@ -297,9 +297,9 @@ pub struct BodySpec {
     pub cog_shift: [f64; 3],
     /// Initial velocity U, V, W.
     pub velocity: [f64; 3],
-    /// Initial angle(s), degrees: 2D uses [1] (about y); 3D x, y, z.
+    /// Initial angle(s), degrees: 2D uses `angle_deg[1]` (about y); 3D x, y, z.
     pub angle_deg: [f64; 3],
-    /// Initial angular velocity: 2D uses [1]; 3D x, y, z.
+    /// Initial angular velocity: 2D uses `omega[1]`; 3D x, y, z.
     pub omega: [f64; 3],
     /// Friction coefficient.
     pub friction: f64,

@@ -11,43 +11,46 @@
 //!
 //! # Question ids
 //!
-//! In read order; `[..]` = only under that condition, `*` = repeated in a loop. Ids are the same
-//! in 2D and 3D (a 3D answer simply has more values); `3D:` marks questions only 3D asks.
+//! In read order; "if …" = only under that condition, "loop (…)" = repeated while the last
+//! "another?" answer is 1. Ids are the same in 2D and 3D (a 3D answer simply has more values);
+//! "3D:" marks questions only 3D asks. [`question_text`] gives each one's wording.
 //!
-//! * Header: `restart`, `kernel`, `algorithm`, [Verlet] `ndt_verlet_perform`,
-//!   `density_filter`, [filter > 0] `ndt_filter_perform`, `kernel_correction`, `viscosity`,
-//!   `viscos_val`, `vorticity`, `eos`, `h_swl`, [EoS 1, 3] `coef_sound`, [EoS 2] `te0`, `bc`,
-//!   [BC 1] `visc_wall`, [BC 2] `ndt_dbc_perform`, `geometry`, [geometry ≠ 3] `lattice`.
+//! * Header: `restart`, `kernel`, `algorithm`, if Verlet `ndt_verlet_perform`,
+//!   `density_filter`, if filter > 0 `ndt_filter_perform`, `kernel_correction`, `viscosity`,
+//!   `viscos_val`, `vorticity`, `eos`, `h_swl`, if EoS 1 or 3 `coef_sound`, if EoS 2 `te0`,
+//!   `bc`, if BC 1 `visc_wall`, if BC 2 `ndt_dbc_perform`, `geometry`, if geometry ≠ 3
+//!   `lattice`.
 //! * Box (geometry 1): `box.dims`, `box.spacing`, `box.beta`, 3D: `box.tita`, `periodicity`,
-//!   3D: `box.no_left_wall`; 2D: `wall.add`, *(`wall.x`, `wall.z`, `wall.another`);
+//!   3D: `box.no_left_wall`; 2D: `wall.add`, loop (`wall.x`, `wall.z`, `wall.another`);
 //!   3D: `wall.add`, `wall_slot.add`, `wall_hole.add` (each must be 0); OBSTACLES;
-//!   `wavemaker.add`, *(WAVEMAKER, `wavemaker.another`); GATES; BODIES; `initial`, then
-//!   [1] `set.count`, *(`set.position`, `set.velocity`);
-//!   [2] `fill.correct_pressure`, *(FILL, `fill.another`);
-//!   [3] `drop.centre`, `drop.radius`, `drop.velocity`.
+//!   `wavemaker.add`, loop (WAVEMAKER, `wavemaker.another`); GATES; BODIES; `initial`, then
+//!   for 1 `set.count`, count times (`set.position`, `set.velocity`);
+//!   for 2 `fill.correct_pressure`, loop (FILL, `fill.another`);
+//!   for 3 `drop.centre`, `drop.radius`, `drop.velocity`.
 //! * Beach (geometry 2): `box.dims`, `box.spacing`, `beach.flat_length`, `beach.slope`,
-//!   `periodicity`, `beach.wavemaker`, OBSTACLES, [beach.wavemaker = 1] *(WAVEMAKER,
-//!   `wavemaker.another`), GATES, `wedge.add`, [1] `wedge.top`, `wedge.specific_weight`,
-//!   `wedge.size`, [BC 1] `wedge.spacing`; BODIES; `beach.water_flat`, [1] FILL;
-//!   `beach.water_inclined`, [1] FILL; `solitary.add`, [1] `solitary.x`, `solitary.y`,
-//!   `solitary.zmin`, `solitary.depth`, `solitary.amplitude`, `solitary.x0`.
+//!   `periodicity`, `beach.wavemaker`, OBSTACLES, if `beach.wavemaker` is 1 loop (WAVEMAKER,
+//!   `wavemaker.another`), GATES, `wedge.add`, if 1 (`wedge.top`, `wedge.specific_weight`,
+//!   `wedge.size`, if BC 1 `wedge.spacing`); BODIES; `beach.water_flat`, if 1 FILL;
+//!   `beach.water_inclined`, if 1 FILL; `solitary.add`, if 1 (`solitary.x`, `solitary.y`,
+//!   `solitary.zmin`, `solitary.depth`, `solitary.amplitude`, `solitary.x0`).
 //! * External (geometry 3, 2D only): no questions.
 //! * FILL: `fill.x`, 3D: `fill.y`, `fill.z`.
-//! * OBSTACLES: `obstacle.add`, *(`obstacle.shape`, SHAPE, `obstacle.another`); rectangle:
+//! * OBSTACLES: `obstacle.add`, loop (`obstacle.shape`, SHAPE, `obstacle.another`); rectangle:
 //!   `obstacle.kind`, `obstacle.ndens`, `obstacle.x`, 3D: `obstacle.y`, `obstacle.z`,
 //!   `obstacle.slope`; trapezoid: `obstacle.start`, `obstacle.top_start`, `obstacle.top_end`,
 //!   `obstacle.end`, 3D: `obstacle.trap_y`.
-//! * WAVEMAKER: `wavemaker.type`, `wavemaker.x_centre`, [type 2] `wavemaker.swl`,
-//!   `wavemaker.flap_length`, [type 3] `wavemaker.file`, `wavemaker.swl`; 3D: `wavemaker.y`,
-//!   `wavemaker.z`, `wavemaker.t_start`, `wavemaker.nfreq`, *([type 1] `wavemaker.amplitude` |
-//!   [types 2, 3] `wavemaker.stroke`, `wavemaker.period`, `wavemaker.phase`,
-//!   `wavemaker.twinitial`).
-//! * GATES: `gate.add`, *(`gate.x`, 3D: `gate.y`, `gate.z`, `gate.v`, `gate.t`, `gate.another`).
-//! * BODIES: `body.add`, *(`body.type` (2D always; 3D per [`FbType`]), `body.dims`,
-//!   `body.specific_weight`, `body.corner`, `body.cog_shift`, `body.velocity`, 2D:
+//! * WAVEMAKER: `wavemaker.type`, `wavemaker.x_centre`, if type 2 (`wavemaker.swl`,
+//!   `wavemaker.flap_length`), if type 3 (`wavemaker.file`, `wavemaker.swl`), 3D:
+//!   `wavemaker.y`, `wavemaker.z`, `wavemaker.t_start`, `wavemaker.nfreq`, nfreq times
+//!   (`wavemaker.amplitude` for type 1 or `wavemaker.stroke` for types 2 and 3,
+//!   `wavemaker.period`, `wavemaker.phase`, `wavemaker.twinitial`).
+//! * GATES: `gate.add`, loop (`gate.x`, 3D: `gate.y`, `gate.z`, `gate.v`, `gate.t`,
+//!   `gate.another`).
+//! * BODIES: `body.add`, loop (`body.type` (2D always; 3D per [`FbType`]), `body.dims`
+//!   (square) or `body.antifer_dims` (2D antifer), `body.specific_weight`, `body.corner`, `body.cog_shift`, `body.velocity`, 2D:
 //!   `body.angle_omega`, 3D: `body.angle`, `body.omega`, `body.friction`, `body.another`).
-//! * Tail: `tmax_out`, `trec_ini`, `detail`, `dt`, `cfl`, `h_coefficient`, `riemann`,
-//!   [riemann > 0] `tvd`, `compiler`, `precision`.
+//! * Tail: `tmax_out`, `trec_ini`, `detail`, `dt`, `cfl`, `h_coefficient`, `riemann`, if
+//!   riemann > 0 `tvd`, `compiler`, `precision`.
 //!
 //! # Extending the flow
 //!
@@ -101,27 +104,32 @@ impl Case {
     /// located error).
     pub fn read(path: &Path, opts: &ParseOptions) -> Result<Case> {
         let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        let not_utf8 = std::str::from_utf8(&bytes).err().map(|e| e.valid_up_to());
+        let control = first_control(&bytes);
+        if let Some(pos) = not_utf8.filter(|&p| control.is_none_or(|c| p < c)) {
+            let found = format!("byte 0x{:02x} (not UTF-8)", bytes[pos]);
+            return Err(binary_error(path, &bytes, pos, found));
+        }
         check_characters(path, &bytes)?;
         let text = String::from_utf8(bytes).map_err(|e| {
             let pos = e.utf8_error().valid_up_to();
-            let b = e.as_bytes()[pos];
-            binary_error(
-                path,
-                e.as_bytes(),
-                pos,
-                format!("byte 0x{b:02x} (not UTF-8)"),
-            )
+            let found = format!("byte 0x{:02x} (not UTF-8)", e.as_bytes()[pos]);
+            binary_error(path, e.as_bytes(), pos, found)
         })?;
         parse_case(path, &text, opts)
     }
 }
 
-/// Refuses NUL and control bytes other than tab, LF, CR and form feed.
-fn check_characters(path: &Path, bytes: &[u8]) -> Result<()> {
-    match bytes
+/// Position of the first NUL or control byte other than tab, LF, CR and form feed.
+fn first_control(bytes: &[u8]) -> Option<usize> {
+    bytes
         .iter()
         .position(|&b| b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c))
-    {
+}
+
+/// Refuses NUL and control bytes other than tab, LF, CR and form feed.
+fn check_characters(path: &Path, bytes: &[u8]) -> Result<()> {
+    match first_control(bytes) {
         Some(pos) => {
             let found = match bytes[pos] {
                 0 => "byte 0x00 (NUL)".to_string(),
@@ -150,6 +158,8 @@ fn binary_error(path: &Path, bytes: &[u8], pos: usize, found: String) -> Error {
 // ---------------------------------------------------------------------------------------------
 // Valid codes (one list per menu; a new code is added here and handled in its block).
 
+/// `i_restartRun` (not checked by SPHysicsgen: other values only warn).
+const RESTARTS: &[i32] = &[0, 1, 2, 3];
 /// `i_kernel`.
 const KERNELS: &[i32] = &[1, 2, 3, 5];
 /// `i_algorithm`.
@@ -178,6 +188,8 @@ const PADDLE_TYPES: &[i32] = &[1, 2, 3];
 const BODY_TYPES: &[i32] = &[1, 2];
 /// Initial condition.
 const INITIALS: &[i32] = &[1, 2, 3];
+/// `iRiemannSolver` (not checked by SPHysicsgen: other values only warn).
+const RIEMANNS: &[i32] = &[0, 1, 2];
 /// Precision of x, y, z.
 const PRECISIONS: &[i32] = &[1, 2];
 
@@ -329,9 +341,147 @@ const Q_COMPILER: &str =
     "Which compiler is desired (1 gfortran, 2 ifort, 3 win_ifort/CVF, 4 Silverfrost FTN95)";
 const Q_PRECISION: &str = "Precision of XYZ variables (1 Single, 2 Double)";
 
+/// Every question: stable id, 2D wording, 3D wording (in flow order).
+const QUESTIONS: &[(&str, &str, &str)] = &[
+    ("restart", Q_RESTART, Q_RESTART),
+    ("kernel", Q_KERNEL, Q_KERNEL),
+    ("algorithm", Q_ALGORITHM, Q_ALGORITHM),
+    ("ndt_verlet_perform", Q_VERLET, Q_VERLET),
+    ("density_filter", Q_FILTER, Q_FILTER),
+    ("ndt_filter_perform", Q_FILTER_NDT, Q_FILTER_NDT),
+    ("kernel_correction", Q_CORRECTION, Q_CORRECTION),
+    ("viscosity", Q_VISCOSITY, Q_VISCOSITY),
+    ("viscos_val", Q_VISCOS_VAL, Q_VISCOS_VAL),
+    ("vorticity", Q_VORTICITY, Q_VORTICITY),
+    ("eos", Q_EOS, Q_EOS),
+    ("h_swl", Q_H_SWL, Q_H_SWL),
+    ("coef_sound", Q_COEF, Q_COEF),
+    ("te0", Q_TE0, Q_TE0),
+    ("bc", Q_BC, Q_BC),
+    ("visc_wall", Q_VISC_WALL, Q_VISC_WALL),
+    ("ndt_dbc_perform", Q_DBC, Q_DBC),
+    ("geometry", Q_GEOMETRY, Q_GEOMETRY),
+    ("lattice", Q_LATTICE, Q_LATTICE),
+    ("box.dims", Q_DIMS[0], Q_DIMS[1]),
+    ("box.spacing", Q_SPACING[0], Q_SPACING[1]),
+    ("box.beta", Q_BETA, Q_BETA),
+    ("box.tita", Q_TITA, Q_TITA),
+    ("periodicity", Q_PERIODIC, Q_PERIODIC),
+    ("box.no_left_wall", Q_NO_LEFT_WALL, Q_NO_LEFT_WALL),
+    ("wall.add", Q_WALL_ADD, Q_WALL_ADD),
+    ("wall.x", Q_WALL_X, Q_WALL_X),
+    ("wall.z", Q_WALL_Z, Q_WALL_Z),
+    ("wall.another", Q_WALL_ANOTHER, Q_WALL_ANOTHER),
+    ("wall_slot.add", Q_WALL_SLOT, Q_WALL_SLOT),
+    ("wall_hole.add", Q_WALL_HOLE, Q_WALL_HOLE),
+    ("obstacle.add", Q_OBST_ADD, Q_OBST_ADD),
+    ("obstacle.shape", Q_OBST_SHAPE, Q_OBST_SHAPE),
+    ("obstacle.kind", Q_OBST_KIND, Q_OBST_KIND),
+    ("obstacle.ndens", Q_OBST_NDENS, Q_OBST_NDENS),
+    ("obstacle.x", Q_OBST_X, Q_OBST_X),
+    ("obstacle.y", Q_OBST_Y, Q_OBST_Y),
+    ("obstacle.z", Q_OBST_Z, Q_OBST_Z),
+    ("obstacle.slope", Q_OBST_SLOPE, Q_OBST_SLOPE),
+    ("obstacle.start", Q_TRAP_START, Q_TRAP_START),
+    ("obstacle.top_start", Q_TRAP_TOP_START, Q_TRAP_TOP_START),
+    ("obstacle.top_end", Q_TRAP_TOP_END, Q_TRAP_TOP_END),
+    ("obstacle.end", Q_TRAP_END, Q_TRAP_END),
+    ("obstacle.trap_y", Q_TRAP_Y, Q_TRAP_Y),
+    ("obstacle.another", Q_OBST_ANOTHER, Q_OBST_ANOTHER),
+    ("wavemaker.add", Q_WM_ADD, Q_WM_ADD),
+    ("wavemaker.type", Q_WM_TYPE, Q_WM_TYPE),
+    ("wavemaker.x_centre", Q_WM_X, Q_WM_X),
+    ("wavemaker.swl", Q_WM_SWL, Q_WM_SWL),
+    ("wavemaker.flap_length", Q_WM_FLAP, Q_WM_FLAP),
+    ("wavemaker.file", Q_WM_FILE, Q_WM_FILE),
+    ("wavemaker.y", Q_WM_Y, Q_WM_Y),
+    ("wavemaker.z", Q_WM_Z, Q_WM_Z),
+    ("wavemaker.t_start", Q_WM_T, Q_WM_T),
+    ("wavemaker.nfreq", Q_WM_NFREQ, Q_WM_NFREQ),
+    ("wavemaker.amplitude", Q_WM_AMPLITUDE, Q_WM_AMPLITUDE),
+    ("wavemaker.stroke", Q_WM_STROKE, Q_WM_STROKE),
+    ("wavemaker.period", Q_WM_PERIOD, Q_WM_PERIOD),
+    ("wavemaker.phase", Q_WM_PHASE, Q_WM_PHASE),
+    ("wavemaker.twinitial", Q_WM_TWINITIAL, Q_WM_TWINITIAL),
+    ("wavemaker.another", Q_WM_ANOTHER, Q_WM_ANOTHER),
+    ("gate.add", Q_GATE_ADD, Q_GATE_ADD),
+    ("gate.x", Q_GATE_X, Q_GATE_X),
+    ("gate.y", Q_GATE_Y, Q_GATE_Y),
+    ("gate.z", Q_GATE_Z, Q_GATE_Z),
+    ("gate.v", Q_GATE_V[0], Q_GATE_V[1]),
+    ("gate.t", Q_GATE_T, Q_GATE_T),
+    ("gate.another", Q_GATE_ANOTHER, Q_GATE_ANOTHER),
+    ("body.add", Q_BODY_ADD, Q_BODY_ADD),
+    ("body.type", Q_BODY_TYPE, Q_BODY_TYPE),
+    ("body.dims", Q_BODY_DIMS[0], Q_BODY_DIMS[1]),
+    ("body.antifer_dims", Q_BODY_ANTIFER, Q_BODY_ANTIFER),
+    ("body.specific_weight", Q_BODY_SW, Q_BODY_SW),
+    ("body.corner", Q_BODY_CORNER[0], Q_BODY_CORNER[1]),
+    ("body.cog_shift", Q_BODY_COG[0], Q_BODY_COG[1]),
+    ("body.velocity", Q_BODY_VEL[0], Q_BODY_VEL[1]),
+    ("body.angle_omega", Q_BODY_ANGLE_OMEGA, Q_BODY_ANGLE_OMEGA),
+    ("body.angle", Q_BODY_ANGLE, Q_BODY_ANGLE),
+    ("body.omega", Q_BODY_OMEGA, Q_BODY_OMEGA),
+    ("body.friction", Q_BODY_FRICTION, Q_BODY_FRICTION),
+    ("body.another", Q_BODY_ANOTHER, Q_BODY_ANOTHER),
+    ("initial", Q_INITIAL, Q_INITIAL),
+    ("set.count", Q_SET_COUNT, Q_SET_COUNT),
+    ("set.position", Q_SET_POS[0], Q_SET_POS[1]),
+    ("set.velocity", Q_SET_VEL[0], Q_SET_VEL[1]),
+    ("fill.correct_pressure", Q_FILL_CORRECT, Q_FILL_CORRECT),
+    ("fill.x", Q_FILL_X, Q_FILL_X),
+    ("fill.y", Q_FILL_Y, Q_FILL_Y),
+    ("fill.z", Q_FILL_Z, Q_FILL_Z),
+    ("fill.another", Q_FILL_ANOTHER, Q_FILL_ANOTHER),
+    ("drop.centre", Q_DROP_CENTRE[0], Q_DROP_CENTRE[1]),
+    ("drop.radius", Q_DROP_RADIUS, Q_DROP_RADIUS),
+    ("drop.velocity", Q_DROP_VEL[0], Q_DROP_VEL[1]),
+    ("beach.flat_length", Q_FLAT_LENGTH, Q_FLAT_LENGTH),
+    ("beach.slope", Q_BEACH_SLOPE, Q_BEACH_SLOPE),
+    ("beach.wavemaker", Q_BEACH_WM, Q_BEACH_WM),
+    ("wedge.add", Q_WEDGE_ADD, Q_WEDGE_ADD),
+    ("wedge.top", Q_WEDGE_TOP, Q_WEDGE_TOP),
+    ("wedge.specific_weight", Q_WEDGE_SW, Q_WEDGE_SW),
+    ("wedge.size", Q_WEDGE_SIZE, Q_WEDGE_SIZE),
+    ("wedge.spacing", Q_WEDGE_D[0], Q_WEDGE_D[1]),
+    ("beach.water_flat", Q_WATER_FLAT, Q_WATER_FLAT),
+    ("beach.water_inclined", Q_WATER_INCLINED, Q_WATER_INCLINED),
+    ("solitary.add", Q_SOL_ADD, Q_SOL_ADD),
+    ("solitary.x", Q_SOL_X, Q_SOL_X),
+    ("solitary.y", Q_SOL_Y, Q_SOL_Y),
+    ("solitary.zmin", Q_SOL_ZMIN, Q_SOL_ZMIN),
+    ("solitary.depth", Q_SOL_DEPTH, Q_SOL_DEPTH),
+    ("solitary.amplitude", Q_SOL_AMPLITUDE, Q_SOL_AMPLITUDE),
+    ("solitary.x0", Q_SOL_X0, Q_SOL_X0),
+    ("tmax_out", Q_TMAX_OUT, Q_TMAX_OUT),
+    ("trec_ini", Q_TREC_INI, Q_TREC_INI),
+    ("detail", Q_DETAIL, Q_DETAIL),
+    ("dt", Q_DT, Q_DT),
+    ("cfl", Q_CFL, Q_CFL),
+    ("h_coefficient", Q_H_COEF[0], Q_H_COEF[1]),
+    ("riemann", Q_RIEMANN, Q_RIEMANN),
+    ("tvd", Q_TVD, Q_TVD),
+    ("compiler", Q_COMPILER, Q_COMPILER),
+    ("precision", Q_PRECISION, Q_PRECISION),
+];
+
+/// The wording of question `id` (an [`Answer::question`]) in the `dim` flow, or None for an
+/// unknown id. The same text names the question in every error about its answer.
+pub fn question_text(id: &str, dim: Dim) -> Option<&'static str> {
+    QUESTIONS
+        .iter()
+        .find(|q| q.0 == id)
+        .map(|q| if dim == Dim::Three { q.2 } else { q.1 })
+}
+
+/// Every question id, in flow order (2D and 3D together).
+pub fn question_ids() -> impl Iterator<Item = &'static str> {
+    QUESTIONS.iter().map(|q| q.0)
+}
+
 // ---------------------------------------------------------------------------------------------
 
-/// One answer: the items read and where the first one is.
+/// One answer: the items read (each knows its line and column).
 struct Ans {
     items: Vec<Item>,
 }
@@ -390,9 +540,10 @@ impl<'o> Parser<'o> {
         self.opts.dim == Dim::Three
     }
 
-    /// Picks the 2D or 3D wording.
-    fn t(&self, texts: [&'static str; 2]) -> &'static str {
-        texts[usize::from(self.three())]
+    /// The wording of question `id` in this flow (the id itself if it is missing from
+    /// `QUESTIONS`, which the tests rule out).
+    fn text(&self, id: &'static str) -> &'static str {
+        question_text(id, self.opts.dim).unwrap_or(id)
     }
 
     fn loc(&self, it: &Item) -> Location {
@@ -414,8 +565,9 @@ impl<'o> Parser<'o> {
 
     // --- one read statement -------------------------------------------------------------------
 
-    /// Asks one question: one list-directed read of `vars`, recorded in the transcript.
-    fn ask(&mut self, id: &'static str, text: &str, vars: &[(&str, Kind)]) -> Result<Ans> {
+    /// Asks question `id`: one list-directed read of `vars`, recorded in the transcript.
+    fn ask(&mut self, id: &'static str, vars: &[(&str, Kind)]) -> Result<Ans> {
+        let text = self.text(id);
         let names: Vec<String> = if vars.len() == 1 {
             vec![text.to_string()]
         } else {
@@ -466,8 +618,9 @@ impl<'o> Parser<'o> {
         Ok(Ans { items })
     }
 
-    fn int(&mut self, id: &'static str, text: &str) -> Result<Code> {
-        let a = self.ask(id, text, &[(text, Kind::Int)])?;
+    /// One INTEGER.
+    fn int(&mut self, id: &'static str) -> Result<Code> {
+        let a = self.ask(id, &[("", Kind::Int)])?;
         Ok(Code {
             value: a.int(0),
             loc: self.loc(&a.items[0]),
@@ -476,49 +629,40 @@ impl<'o> Parser<'o> {
         })
     }
 
-    fn real(&mut self, id: &'static str, text: &str) -> Result<f64> {
-        Ok(self.ask(id, text, &[(text, Kind::Real)])?.real(0))
+    /// One REAL.
+    fn real(&mut self, id: &'static str) -> Result<f64> {
+        Ok(self.ask(id, &[("", Kind::Real)])?.real(0))
     }
 
-    fn reals<const N: usize>(
-        &mut self,
-        id: &'static str,
-        text: &str,
-        names: [&str; N],
-    ) -> Result<[f64; N]> {
+    /// N REALs named `names`.
+    fn reals<const N: usize>(&mut self, id: &'static str, names: [&str; N]) -> Result<[f64; N]> {
         let vars: Vec<(&str, Kind)> = names.iter().map(|n| (*n, Kind::Real)).collect();
-        let a = self.ask(id, text, &vars)?;
+        let a = self.ask(id, &vars)?;
         Ok(std::array::from_fn(|k| a.real(k)))
     }
 
     /// An (x, y, z) answer: 3 values in 3D, (x, z) in 2D with y = 0.
-    fn xyz(
-        &mut self,
-        id: &'static str,
-        texts: [&'static str; 2],
-        names: [&str; 3],
-    ) -> Result<[f64; 3]> {
-        let text = self.t(texts);
+    fn xyz(&mut self, id: &'static str, names: [&str; 3]) -> Result<[f64; 3]> {
         if self.three() {
-            self.reals(id, text, names)
+            self.reals(id, names)
         } else {
-            let [x, z] = self.reals(id, text, [names[0], names[2]])?;
+            let [x, z] = self.reals(id, [names[0], names[2]])?;
             Ok([x, 0.0, z])
         }
     }
 
     /// A (min, max) pair.
-    fn pair(&mut self, id: &'static str, text: &str, names: [&str; 2]) -> Result<[f64; 2]> {
-        self.reals(id, text, names)
+    fn pair(&mut self, id: &'static str, names: [&str; 2]) -> Result<[f64; 2]> {
+        self.reals(id, names)
     }
 
     /// A menu answer that must be one of `allowed` (`what` names the menu in the message).
-    fn code(&mut self, id: &'static str, text: &str, allowed: &[i32], what: &str) -> Result<Code> {
-        let c = self.int(id, text)?;
+    fn code(&mut self, id: &'static str, allowed: &[i32], what: &str) -> Result<Code> {
+        let c = self.int(id)?;
         if !allowed.contains(&c.value) {
             return Err(Error::parse(
                 c.loc.clone(),
-                text,
+                self.text(id),
                 format!(
                     "{} (SPHysicsgen stops on any other {what})",
                     list_codes(allowed)
@@ -531,18 +675,24 @@ impl<'o> Parser<'o> {
 
     /// A yes/no answer: only 1 means yes (as in SPHysicsgen's `if (answer == 1)`); any value
     /// other than 0 and 1 is taken as no, with a warning.
-    fn yes(&mut self, id: &'static str, text: &str) -> Result<bool> {
-        let c = self.int(id, text)?;
+    fn yes(&mut self, id: &'static str) -> Result<bool> {
+        let c = self.int(id)?;
+        self.warn_if_not_yes_no(id, &c);
+        Ok(c.value == 1)
+    }
+
+    /// Warns when a yes/no answer is neither 0 nor 1.
+    fn warn_if_not_yes_no(&mut self, id: &'static str, c: &Code) {
         if c.value != 0 && c.value != 1 {
+            let text = self.text(id);
             self.warn(
-                c.loc,
+                c.loc.clone(),
                 format!(
                     "{text}: answer {} is taken as no (only 1 means yes)",
                     c.value
                 ),
             );
         }
-        Ok(c.value == 1)
     }
 
     // --- the whole flow -----------------------------------------------------------------------
@@ -607,8 +757,8 @@ impl<'o> Parser<'o> {
 
     /// restart … ndt_DBCPerform.
     fn header(&mut self, c: &mut Case) -> Result<()> {
-        let r = self.int("restart", Q_RESTART)?;
-        if !(0..=3).contains(&r.value) {
+        let r = self.int("restart")?;
+        if !RESTARTS.contains(&r.value) {
             self.warn(
                 r.loc,
                 format!(
@@ -618,55 +768,44 @@ impl<'o> Parser<'o> {
             );
         }
         c.restart = r.value;
-        c.kernel = self.code("kernel", Q_KERNEL, KERNELS, "kernel")?.value;
-        c.algorithm = self
-            .code("algorithm", Q_ALGORITHM, ALGORITHMS, "algorithm")?
-            .value;
+        c.kernel = self.code("kernel", KERNELS, "kernel")?.value;
+        c.algorithm = self.code("algorithm", ALGORITHMS, "algorithm")?.value;
         if c.algorithm == 2 {
-            c.ndt_verlet_perform = self.int("ndt_verlet_perform", Q_VERLET)?.value;
+            c.ndt_verlet_perform = self.int("ndt_verlet_perform")?.value;
         }
-        c.density_filter = self
-            .code("density_filter", Q_FILTER, FILTERS, "filter")?
-            .value;
+        c.density_filter = self.code("density_filter", FILTERS, "filter")?.value;
         if c.density_filter > 0 {
-            c.ndt_filter_perform = self.int("ndt_filter_perform", Q_FILTER_NDT)?.value;
+            c.ndt_filter_perform = self.int("ndt_filter_perform")?.value;
         }
         c.kernel_correction = self
-            .code(
-                "kernel_correction",
-                Q_CORRECTION,
-                CORRECTIONS,
-                "kernel correction",
-            )?
+            .code("kernel_correction", CORRECTIONS, "kernel correction")?
             .value;
         self.viscosity(c)?;
-        c.vorticity = self.int("vorticity", Q_VORTICITY)?.value;
-        c.eos = self.code("eos", Q_EOS, EOS, "equation of state")?.value;
-        c.h_swl = self.real("h_swl", Q_H_SWL)?;
+        c.vorticity = self.int("vorticity")?.value;
+        c.eos = self.code("eos", EOS, "equation of state")?.value;
+        c.h_swl = self.real("h_swl")?;
         match c.eos {
-            2 => c.te0 = self.real("te0", Q_TE0)?,
-            _ => c.coef_sound = self.real("coef_sound", Q_COEF)?,
+            2 => c.te0 = self.real("te0")?,
+            _ => c.coef_sound = self.real("coef_sound")?,
         }
         self.boundary_conditions(c)
     }
 
     /// viscosity, viscos_val.
     fn viscosity(&mut self, c: &mut Case) -> Result<()> {
-        c.viscosity = self
-            .code("viscosity", Q_VISCOSITY, VISCOSITIES, "viscosity")?
-            .value;
-        c.viscos_val = self.real("viscos_val", Q_VISCOS_VAL)?;
+        c.viscosity = self.code("viscosity", VISCOSITIES, "viscosity")?.value;
+        c.viscos_val = self.real("viscos_val")?;
         Ok(())
     }
 
     /// bc, visc_wall | ndt_DBCPerform.
     fn boundary_conditions(&mut self, c: &mut Case) -> Result<()> {
-        c.bc = self.code("bc", Q_BC, BCS, "boundary condition")?.value;
+        c.bc = self.code("bc", BCS, "boundary condition")?.value;
         if c.bc == 1 {
-            c.visc_wall = self.real("visc_wall", Q_VISC_WALL)?;
+            c.visc_wall = self.real("visc_wall")?;
             return Ok(());
         }
-        let d = self.int("ndt_dbc_perform", Q_DBC)?;
+        let d = self.int("ndt_dbc_perform")?;
         c.ndt_dbc_perform = if d.value == 0 { 1 } else { d.value };
         if c.algorithm == 2 && c.ndt_dbc_perform != 1 {
             return Err(Error::parse(
@@ -685,7 +824,7 @@ impl<'o> Parser<'o> {
 
     /// geometry, lattice. Returns the geometry code.
     fn geometry_choice(&mut self, c: &mut Case) -> Result<i32> {
-        let g = self.code("geometry", Q_GEOMETRY, GEOMETRIES, "geometry")?;
+        let g = self.code("geometry", GEOMETRIES, "geometry")?;
         if g.value == 3 && self.three() {
             return Err(Error::Unsupported {
                 location: g.loc,
@@ -696,15 +835,15 @@ impl<'o> Parser<'o> {
             });
         }
         if g.value != 3 {
-            c.lattice = self.code("lattice", Q_LATTICE, LATTICES, "lattice")?.value;
+            c.lattice = self.code("lattice", LATTICES, "lattice")?.value;
         }
         Ok(g.value)
     }
 
     /// LX, (LY,) LZ and dx, (dy,) dz.
     fn extent_and_spacing(&mut self) -> Result<([f64; 3], [f64; 3])> {
-        let l = self.xyz("box.dims", Q_DIMS, ["LX", "LY", "LZ"])?;
-        let d = self.xyz("box.spacing", Q_SPACING, ["dx", "dy", "dz"])?;
+        let l = self.xyz("box.dims", ["LX", "LY", "LZ"])?;
+        let d = self.xyz("box.spacing", ["dx", "dy", "dz"])?;
         Ok((l, d))
     }
 
@@ -712,7 +851,6 @@ impl<'o> Parser<'o> {
     fn periodicity(&mut self) -> Result<([i32; 3], Vec<Item>)> {
         let a = self.ask(
             "periodicity",
-            Q_PERIODIC,
             &[("X", Kind::Int), ("Y", Kind::Int), ("Z", Kind::Int)],
         )?;
         for (k, axis) in ["X", "Y", "Z"].iter().enumerate() {
@@ -732,21 +870,21 @@ impl<'o> Parser<'o> {
     /// BOX (geometry 1).
     fn box_geometry(&mut self, c: &Case) -> Result<BoxGeometry> {
         let (l, d) = self.extent_and_spacing()?;
-        let beta_deg = self.real("box.beta", Q_BETA)?;
+        let beta_deg = self.real("box.beta")?;
         let tita_deg = if self.three() {
-            self.real("box.tita", Q_TITA)?
+            self.real("box.tita")?
         } else {
             0.0
         };
         let (periodic, _) = self.periodicity()?;
         let no_left_wall = if self.three() {
-            self.int("box.no_left_wall", Q_NO_LEFT_WALL)?.value
+            self.int("box.no_left_wall")?.value
         } else {
             0
         };
         let walls = self.walls()?;
         let obstacles = self.obstacles(c)?;
-        let wavemakers = if self.yes("wavemaker.add", Q_WM_ADD)? {
+        let wavemakers = if self.yes("wavemaker.add")? {
             self.wavemakers()?
         } else {
             Vec::new()
@@ -775,12 +913,9 @@ impl<'o> Parser<'o> {
     fn walls(&mut self) -> Result<Vec<WallSpec>> {
         let mut walls = Vec::new();
         if self.three() {
-            for (id, text) in [
-                ("wall.add", Q_WALL_ADD),
-                ("wall_slot.add", Q_WALL_SLOT),
-                ("wall_hole.add", Q_WALL_HOLE),
-            ] {
-                let a = self.int(id, text)?;
+            for id in ["wall.add", "wall_slot.add", "wall_hole.add"] {
+                let text = self.text(id);
+                let a = self.int(id)?;
                 if a.value == 1 {
                     return Err(Error::Unsupported {
                         location: a.loc,
@@ -790,24 +925,16 @@ impl<'o> Parser<'o> {
                         ),
                     });
                 }
-                if a.value != 0 {
-                    self.warn(
-                        a.loc,
-                        format!(
-                            "{text}: answer {} is taken as no (only 1 means yes)",
-                            a.value
-                        ),
-                    );
-                }
+                self.warn_if_not_yes_no(id, &a);
             }
             return Ok(walls);
         }
-        let mut more = self.yes("wall.add", Q_WALL_ADD)?;
+        let mut more = self.yes("wall.add")?;
         while more {
-            let x = self.real("wall.x", Q_WALL_X)?;
-            let z = self.real("wall.z", Q_WALL_Z)?;
+            let x = self.real("wall.x")?;
+            let z = self.real("wall.z")?;
             walls.push(WallSpec { x, z });
-            more = self.yes("wall.another", Q_WALL_ANOTHER)?;
+            more = self.yes("wall.another")?;
         }
         Ok(walls)
     }
@@ -815,25 +942,20 @@ impl<'o> Parser<'o> {
     /// `addObstacle loop{ shape ; SHAPE ; addObstacle }`.
     fn obstacles(&mut self, c: &Case) -> Result<Vec<ObstacleSpec>> {
         let mut out = Vec::new();
-        let mut more = self.yes("obstacle.add", Q_OBST_ADD)?;
+        let mut more = self.yes("obstacle.add")?;
         while more {
-            let shape = self.code("obstacle.shape", Q_OBST_SHAPE, SHAPES, "obstacle shape")?;
+            let shape = self.code("obstacle.shape", SHAPES, "obstacle shape")?;
             out.push(match shape.value {
                 1 => self.rectangle(c)?,
                 _ => self.trapezoid()?,
             });
-            more = self.yes("obstacle.another", Q_OBST_ANOTHER)?;
+            more = self.yes("obstacle.another")?;
         }
         Ok(out)
     }
 
     fn rectangle(&mut self, c: &Case) -> Result<ObstacleSpec> {
-        let kind = self.code(
-            "obstacle.kind",
-            Q_OBST_KIND,
-            OBSTACLE_KINDS,
-            "kind of obstacle",
-        )?;
+        let kind = self.code("obstacle.kind", OBSTACLE_KINDS, "kind of obstacle")?;
         if kind.value == 1 && c.bc == 1 {
             return Err(Error::parse(
                 kind.loc,
@@ -846,15 +968,15 @@ impl<'o> Parser<'o> {
                 "1",
             ));
         }
-        let ndens = self.int("obstacle.ndens", Q_OBST_NDENS)?.value;
-        let x = self.pair("obstacle.x", Q_OBST_X, ["XMin", "XMax"])?;
+        let ndens = self.int("obstacle.ndens")?.value;
+        let x = self.pair("obstacle.x", ["XMin", "XMax"])?;
         let y = if self.three() {
-            self.pair("obstacle.y", Q_OBST_Y, ["YMin", "YMax"])?
+            self.pair("obstacle.y", ["YMin", "YMax"])?
         } else {
             [0.0; 2]
         };
-        let z = self.pair("obstacle.z", Q_OBST_Z, ["ZMin", "ZMax"])?;
-        let slope_deg = self.real("obstacle.slope", Q_OBST_SLOPE)?;
+        let z = self.pair("obstacle.z", ["ZMin", "ZMax"])?;
+        let slope_deg = self.real("obstacle.slope")?;
         Ok(ObstacleSpec::Rect {
             kind: kind.value,
             ndens,
@@ -866,19 +988,19 @@ impl<'o> Parser<'o> {
 
     fn trapezoid(&mut self) -> Result<ObstacleSpec> {
         let mut points = [[0.0; 2]; 4];
-        for (k, (id, text)) in [
-            ("obstacle.start", Q_TRAP_START),
-            ("obstacle.top_start", Q_TRAP_TOP_START),
-            ("obstacle.top_end", Q_TRAP_TOP_END),
-            ("obstacle.end", Q_TRAP_END),
+        for (k, id) in [
+            "obstacle.start",
+            "obstacle.top_start",
+            "obstacle.top_end",
+            "obstacle.end",
         ]
         .into_iter()
         .enumerate()
         {
-            points[k] = self.pair(id, text, ["x", "z"])?;
+            points[k] = self.pair(id, ["x", "z"])?;
         }
         let y = if self.three() {
-            self.pair("obstacle.trap_y", Q_TRAP_Y, ["YYMin", "YYmax"])?
+            self.pair("obstacle.trap_y", ["YYMin", "YYmax"])?
         } else {
             [0.0; 2]
         };
@@ -890,7 +1012,7 @@ impl<'o> Parser<'o> {
         let mut out = Vec::new();
         loop {
             out.push(self.wavemaker()?);
-            if !self.yes("wavemaker.another", Q_WM_ANOTHER)? {
+            if !self.yes("wavemaker.another")? {
                 return Ok(out);
             }
         }
@@ -898,42 +1020,42 @@ impl<'o> Parser<'o> {
 
     fn wavemaker(&mut self) -> Result<PaddleSpec> {
         let paddle_type = self
-            .code("wavemaker.type", Q_WM_TYPE, PADDLE_TYPES, "paddle type")?
+            .code("wavemaker.type", PADDLE_TYPES, "paddle type")?
             .value;
-        let x_centre = self.real("wavemaker.x_centre", Q_WM_X)?;
+        let x_centre = self.real("wavemaker.x_centre")?;
         let (mut paddle_swl, mut flap_length) = (0.0, 0.0);
         let (mut file_name, mut file_path) = (None, None);
         match paddle_type {
             2 => {
-                paddle_swl = self.real("wavemaker.swl", Q_WM_SWL)?;
-                flap_length = self.real("wavemaker.flap_length", Q_WM_FLAP)?;
+                paddle_swl = self.real("wavemaker.swl")?;
+                flap_length = self.real("wavemaker.flap_length")?;
             }
             3 => {
                 let (name, path) = self.paddle_file()?;
                 file_name = Some(name);
                 file_path = Some(path);
-                paddle_swl = self.real("wavemaker.swl", Q_WM_SWL)?;
+                paddle_swl = self.real("wavemaker.swl")?;
             }
             _ => {}
         }
         let y = if self.three() {
-            self.pair("wavemaker.y", Q_WM_Y, ["YYMin", "YYmax"])?
+            self.pair("wavemaker.y", ["YYMin", "YYmax"])?
         } else {
             [0.0; 2]
         };
-        let z = self.pair("wavemaker.z", Q_WM_Z, ["ZZMin", "ZZmax"])?;
-        let twavemaker = self.real("wavemaker.t_start", Q_WM_T)?;
-        let nfreq = self.int("wavemaker.nfreq", Q_WM_NFREQ)?.value;
+        let z = self.pair("wavemaker.z", ["ZZMin", "ZZmax"])?;
+        let twavemaker = self.real("wavemaker.t_start")?;
+        let nfreq = self.int("wavemaker.nfreq")?.value;
         let mut frequencies = Vec::new();
         for _ in 0..nfreq.max(0) {
             let amplitude_or_stroke = if paddle_type == 1 {
-                self.real("wavemaker.amplitude", Q_WM_AMPLITUDE)?
+                self.real("wavemaker.amplitude")?
             } else {
-                self.real("wavemaker.stroke", Q_WM_STROKE)?
+                self.real("wavemaker.stroke")?
             };
-            let period = self.real("wavemaker.period", Q_WM_PERIOD)?;
-            let phase = self.real("wavemaker.phase", Q_WM_PHASE)?;
-            let twinitial = self.real("wavemaker.twinitial", Q_WM_TWINITIAL)?;
+            let period = self.real("wavemaker.period")?;
+            let phase = self.real("wavemaker.phase")?;
+            let twinitial = self.real("wavemaker.twinitial")?;
             frequencies.push(FrequencySpec {
                 amplitude_or_stroke,
                 period,
@@ -958,7 +1080,7 @@ impl<'o> Parser<'o> {
     /// The prescribed-motion file name (`paddle_fileName`), resolved against the case folder,
     /// then the current folder. SPHysicsgen opens the file right away (N23), so it must exist.
     fn paddle_file(&mut self) -> Result<(String, PathBuf)> {
-        let a = self.ask("wavemaker.file", Q_WM_FILE, &[(Q_WM_FILE, Kind::Str)])?;
+        let a = self.ask("wavemaker.file", &[(Q_WM_FILE, Kind::Str)])?;
         let it = &a.items[0];
         let loc = self.loc(it);
         let name = match &it.value {
@@ -1020,19 +1142,19 @@ impl<'o> Parser<'o> {
     /// `addGate loop{ Xgate ; (Ymin,Ymax ;) Zmin,Zmax ; V ; tgate ; addGate }`.
     fn gates(&mut self) -> Result<Vec<GateSpec>> {
         let mut out = Vec::new();
-        let mut more = self.yes("gate.add", Q_GATE_ADD)?;
+        let mut more = self.yes("gate.add")?;
         while more {
-            let x = self.real("gate.x", Q_GATE_X)?;
+            let x = self.real("gate.x")?;
             let y = if self.three() {
-                self.pair("gate.y", Q_GATE_Y, ["Ymin", "Ymax"])?
+                self.pair("gate.y", ["Ymin", "Ymax"])?
             } else {
                 [0.0; 2]
             };
-            let z = self.pair("gate.z", Q_GATE_Z, ["Zmin", "Zmax"])?;
-            let v = self.xyz("gate.v", Q_GATE_V, ["VXgate", "VYgate", "VZgate"])?;
-            let tgate = self.real("gate.t", Q_GATE_T)?;
+            let z = self.pair("gate.z", ["Zmin", "Zmax"])?;
+            let v = self.xyz("gate.v", ["VXgate", "VYgate", "VZgate"])?;
+            let tgate = self.real("gate.t")?;
             out.push(GateSpec { x, y, z, v, tgate });
-            more = self.yes("gate.another", Q_GATE_ANOTHER)?;
+            more = self.yes("gate.another")?;
         }
         Ok(out)
     }
@@ -1040,10 +1162,10 @@ impl<'o> Parser<'o> {
     /// `addBody loop{ [type] ; dims ; … ; friction ; addBody }`.
     fn bodies(&mut self) -> Result<Vec<BodySpec>> {
         let mut out = Vec::new();
-        let mut more = self.yes("body.add", Q_BODY_ADD)?;
+        let mut more = self.yes("body.add")?;
         while more {
             out.push(self.body()?);
-            more = self.yes("body.another", Q_BODY_ANOTHER)?;
+            more = self.yes("body.another")?;
         }
         Ok(out)
     }
@@ -1068,10 +1190,10 @@ impl<'o> Parser<'o> {
 
     fn body(&mut self) -> Result<BodySpec> {
         let body_type = if !self.three() {
-            self.code("body.type", Q_BODY_TYPE, BODY_TYPES, "floating body type")?
+            self.code("body.type", BODY_TYPES, "floating body type")?
                 .value
         } else if self.body_has_type_line() {
-            let t = self.int("body.type", Q_BODY_TYPE)?;
+            let t = self.int("body.type")?;
             if t.value >= 2 {
                 return Err(Error::Unsupported {
                     location: t.loc,
@@ -1095,23 +1217,23 @@ impl<'o> Parser<'o> {
             1
         };
         let dims = if body_type == 2 {
-            self.reals("body.dims", Q_BODY_ANTIFER, ["bottom", "top", "height"])?
+            self.reals("body.antifer_dims", ["bottom", "top", "height"])?
         } else {
-            self.xyz("body.dims", Q_BODY_DIMS, ["Xdim", "Ydim", "Zdim"])?
+            self.xyz("body.dims", ["Xdim", "Ydim", "Zdim"])?
         };
-        let specific_weight = self.real("body.specific_weight", Q_BODY_SW)?;
-        let corner = self.xyz("body.corner", Q_BODY_CORNER, ["xBL", "yBL", "zBL"])?;
-        let cog_shift = self.xyz("body.cog_shift", Q_BODY_COG, ["dxCofG", "dyCofG", "dzCofG"])?;
-        let velocity = self.xyz("body.velocity", Q_BODY_VEL, ["U", "V", "W"])?;
+        let specific_weight = self.real("body.specific_weight")?;
+        let corner = self.xyz("body.corner", ["xBL", "yBL", "zBL"])?;
+        let cog_shift = self.xyz("body.cog_shift", ["dxCofG", "dyCofG", "dzCofG"])?;
+        let velocity = self.xyz("body.velocity", ["U", "V", "W"])?;
         let (angle_deg, omega) = if self.three() {
-            let a = self.reals("body.angle", Q_BODY_ANGLE, ["angleX", "angleY", "angleZ"])?;
-            let o = self.reals("body.omega", Q_BODY_OMEGA, ["omegaX", "omegaY", "omegaZ"])?;
+            let a = self.reals("body.angle", ["angleX", "angleY", "angleZ"])?;
+            let o = self.reals("body.omega", ["omegaX", "omegaY", "omegaZ"])?;
             (a, o)
         } else {
-            let [a, o] = self.reals("body.angle_omega", Q_BODY_ANGLE_OMEGA, ["angle", "omega"])?;
+            let [a, o] = self.reals("body.angle_omega", ["angle", "omega"])?;
             ([0.0, a, 0.0], [0.0, o, 0.0])
         };
-        let friction = self.real("body.friction", Q_BODY_FRICTION)?;
+        let friction = self.real("body.friction")?;
         Ok(BodySpec {
             body_type,
             dims,
@@ -1127,22 +1249,22 @@ impl<'o> Parser<'o> {
 
     /// The box's initial condition.
     fn initial(&mut self) -> Result<Initial> {
-        let ic = self.code("initial", Q_INITIAL, INITIALS, "initial condition")?;
+        let ic = self.code("initial", INITIALS, "initial condition")?;
         Ok(match ic.value {
             1 => {
-                let n = self.int("set.count", Q_SET_COUNT)?.value;
+                let n = self.int("set.count")?.value;
                 let mut particles = Vec::new();
                 for _ in 0..n.max(0) {
-                    let p = self.xyz("set.position", Q_SET_POS, ["x", "y", "z"])?;
-                    let v = self.xyz("set.velocity", Q_SET_VEL, ["u", "v", "w"])?;
+                    let p = self.xyz("set.position", ["x", "y", "z"])?;
+                    let v = self.xyz("set.velocity", ["u", "v", "w"])?;
                     particles.push((p, v));
                 }
                 Initial::Set(particles)
             }
             2 => {
-                let correct_pressure = self.int("fill.correct_pressure", Q_FILL_CORRECT)?.value;
+                let correct_pressure = self.int("fill.correct_pressure")?.value;
                 let mut regions = vec![self.fill()?];
-                while self.yes("fill.another", Q_FILL_ANOTHER)? {
+                while self.yes("fill.another")? {
                     regions.push(self.fill()?);
                 }
                 Initial::Fill {
@@ -1151,9 +1273,9 @@ impl<'o> Parser<'o> {
                 }
             }
             _ => {
-                let centre = self.xyz("drop.centre", Q_DROP_CENTRE, ["Xc", "Yc", "Zc"])?;
-                let radius = self.real("drop.radius", Q_DROP_RADIUS)?;
-                let velocity = self.xyz("drop.velocity", Q_DROP_VEL, ["u", "v", "w"])?;
+                let centre = self.xyz("drop.centre", ["Xc", "Yc", "Zc"])?;
+                let radius = self.real("drop.radius")?;
+                let velocity = self.xyz("drop.velocity", ["u", "v", "w"])?;
                 Initial::Drop {
                     centre,
                     radius,
@@ -1165,13 +1287,13 @@ impl<'o> Parser<'o> {
 
     /// FILL: XMin,XMax ; (YMin,YMax ;) ZMin,ZMax.
     fn fill(&mut self) -> Result<Region> {
-        let x = self.pair("fill.x", Q_FILL_X, ["XMin", "XMax"])?;
+        let x = self.pair("fill.x", ["XMin", "XMax"])?;
         let y = if self.three() {
-            self.pair("fill.y", Q_FILL_Y, ["YMin", "YMax"])?
+            self.pair("fill.y", ["YMin", "YMax"])?
         } else {
             [0.0; 2]
         };
-        let z = self.pair("fill.z", Q_FILL_Z, ["ZMin", "ZMax"])?;
+        let z = self.pair("fill.z", ["ZMin", "ZMax"])?;
         Ok(Region {
             min: [x[0], y[0], z[0]],
             max: [x[1], y[1], z[1]],
@@ -1181,8 +1303,8 @@ impl<'o> Parser<'o> {
     /// BEACH (geometry 2).
     fn beach_geometry(&mut self, c: &Case) -> Result<BeachGeometry> {
         let (l, d) = self.extent_and_spacing()?;
-        let flat_length = self.real("beach.flat_length", Q_FLAT_LENGTH)?;
-        let slope_deg = self.real("beach.slope", Q_BEACH_SLOPE)?;
+        let flat_length = self.real("beach.flat_length")?;
+        let slope_deg = self.real("beach.slope")?;
         let (periodic, items) = self.periodicity()?;
         if !self.three() {
             if let Some(k) = [0, 2].into_iter().find(|&k| periodic[k] == 1) {
@@ -1199,14 +1321,9 @@ impl<'o> Parser<'o> {
                 ));
             }
         }
-        let wm = self.int("beach.wavemaker", Q_BEACH_WM)?;
+        let wm = self.int("beach.wavemaker")?;
         let wavemaker_added = wm.value;
-        if wavemaker_added != 0 && wavemaker_added != 1 {
-            self.warn(
-                wm.loc.clone(),
-                format!("{Q_BEACH_WM}: answer {wavemaker_added} is taken as no (only 1 means yes)"),
-            );
-        }
+        self.warn_if_not_yes_no("beach.wavemaker", &wm);
         let obstacles = self.obstacles(c)?;
         let wavemakers = if wavemaker_added == 1 {
             self.wavemakers()?
@@ -1216,12 +1333,12 @@ impl<'o> Parser<'o> {
         let gates = self.gates()?;
         let wedge = self.wedge(c, d, wavemaker_added == 1, wm.line)?;
         let bodies = self.bodies()?;
-        let water_flat = if self.yes("beach.water_flat", Q_WATER_FLAT)? {
+        let water_flat = if self.yes("beach.water_flat")? {
             Some(self.fill()?)
         } else {
             None
         };
-        let water_inclined = if self.yes("beach.water_inclined", Q_WATER_INCLINED)? {
+        let water_inclined = if self.yes("beach.water_inclined")? {
             Some(self.fill()?)
         } else {
             None
@@ -1253,17 +1370,9 @@ impl<'o> Parser<'o> {
         with_wavemaker: bool,
         wavemaker_line: usize,
     ) -> Result<Option<WedgeSpec>> {
-        let add = self.int("wedge.add", Q_WEDGE_ADD)?;
+        let add = self.int("wedge.add")?;
         if add.value != 1 {
-            if add.value != 0 {
-                self.warn(
-                    add.loc,
-                    format!(
-                        "{Q_WEDGE_ADD}: answer {} is taken as no (only 1 means yes)",
-                        add.value
-                    ),
-                );
-            }
+            self.warn_if_not_yes_no("wedge.add", &add);
             return Ok(None);
         }
         if with_wavemaker {
@@ -1277,15 +1386,14 @@ impl<'o> Parser<'o> {
                 "1",
             ));
         }
-        let top_above_swl = self.real("wedge.top", Q_WEDGE_TOP)?;
-        let specific_weight = self.real("wedge.specific_weight", Q_WEDGE_SW)?;
+        let top_above_swl = self.real("wedge.top")?;
+        let specific_weight = self.real("wedge.specific_weight")?;
         let size = self.reals(
             "wedge.size",
-            Q_WEDGE_SIZE,
             ["block_length", "block_height", "block_width"],
         )?;
         let d = if c.bc == 1 {
-            self.xyz("wedge.spacing", Q_WEDGE_D, ["dxW", "dyW", "dzW"])?
+            self.xyz("wedge.spacing", ["dxW", "dyW", "dzW"])?
         } else {
             d
         };
@@ -1299,15 +1407,15 @@ impl<'o> Parser<'o> {
 
     /// `solitaryWave [==1] Xmin,Xmax ; Ymin,Ymax ; Zmin ; depth ; amplitude ; x0`.
     fn solitary(&mut self) -> Result<Option<SolitarySpec>> {
-        if !self.yes("solitary.add", Q_SOL_ADD)? {
+        if !self.yes("solitary.add")? {
             return Ok(None);
         }
-        let x = self.pair("solitary.x", Q_SOL_X, ["Xmin", "Xmax"])?;
-        let y = self.pair("solitary.y", Q_SOL_Y, ["Ymin", "Ymax"])?;
-        let zmin = self.real("solitary.zmin", Q_SOL_ZMIN)?;
-        let depth = self.real("solitary.depth", Q_SOL_DEPTH)?;
-        let amplitude = self.real("solitary.amplitude", Q_SOL_AMPLITUDE)?;
-        let x0 = self.real("solitary.x0", Q_SOL_X0)?;
+        let x = self.pair("solitary.x", ["Xmin", "Xmax"])?;
+        let y = self.pair("solitary.y", ["Ymin", "Ymax"])?;
+        let zmin = self.real("solitary.zmin")?;
+        let depth = self.real("solitary.depth")?;
+        let amplitude = self.real("solitary.amplitude")?;
+        let x0 = self.real("solitary.x0")?;
         Ok(Some(SolitarySpec {
             x,
             y,
@@ -1320,23 +1428,23 @@ impl<'o> Parser<'o> {
 
     /// tmax, out … h_coefficient.
     fn run_control(&mut self, c: &mut Case) -> Result<()> {
-        [c.tmax, c.out] = self.reals("tmax_out", Q_TMAX_OUT, ["tmax", "out"])?;
-        c.trec_ini = self.real("trec_ini", Q_TREC_INI)?;
+        [c.tmax, c.out] = self.reals("tmax_out", ["tmax", "out"])?;
+        c.trec_ini = self.real("trec_ini")?;
         [c.dtrec_det, c.t_sta_det, c.t_end_det] =
-            self.reals("detail", Q_DETAIL, ["dtrec_det", "t_sta_det", "t_end_det"])?;
-        let a = self.ask("dt", Q_DT, &[("dt", Kind::Real), ("ivar_dt", Kind::Int)])?;
+            self.reals("detail", ["dtrec_det", "t_sta_det", "t_end_det"])?;
+        let a = self.ask("dt", &[("dt", Kind::Real), ("ivar_dt", Kind::Int)])?;
         c.dt = a.real(0);
         c.ivar_dt = a.int(1);
-        c.cfl = self.real("cfl", Q_CFL)?;
-        c.h_coefficient = self.real("h_coefficient", self.t(Q_H_COEF))?;
+        c.cfl = self.real("cfl")?;
+        c.h_coefficient = self.real("h_coefficient")?;
         Ok(())
     }
 
     /// riemann, [riemann > 0] iTVD, beta_lim.
     fn riemann(&mut self, c: &mut Case) -> Result<()> {
-        let r = self.int("riemann", Q_RIEMANN)?;
+        let r = self.int("riemann")?;
         c.riemann = r.value;
-        if !(0..=2).contains(&r.value) {
+        if !RIEMANNS.contains(&r.value) {
             self.warn(
                 r.loc.clone(),
                 format!(
@@ -1371,11 +1479,7 @@ impl<'o> Parser<'o> {
             );
             c.density_filter = 0;
         }
-        let a = self.ask(
-            "tvd",
-            Q_TVD,
-            &[("iTVD", Kind::Int), ("beta_lim", Kind::Real)],
-        )?;
+        let a = self.ask("tvd", &[("iTVD", Kind::Int), ("beta_lim", Kind::Real)])?;
         c.itvd = a.int(0);
         c.beta_lim = a.real(1);
         Ok(())
@@ -1383,10 +1487,8 @@ impl<'o> Parser<'o> {
 
     /// compiler, precision.
     fn build(&mut self, c: &mut Case) -> Result<()> {
-        c.compiler = self.int("compiler", Q_COMPILER)?.value;
-        c.precision = self
-            .code("precision", Q_PRECISION, PRECISIONS, "precision")?
-            .value;
+        c.compiler = self.int("compiler")?.value;
+        c.precision = self.code("precision", PRECISIONS, "precision")?.value;
         Ok(())
     }
 
@@ -1438,5 +1540,69 @@ fn is_single_integer_line(line: &str) -> bool {
     match toks.next() {
         None => true,
         Some(t) => parse_f64(t).is_none() && !t.contains('*'),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every id the parser asks is in `QUESTIONS` (so every message has its wording).
+    #[test]
+    fn every_asked_id_has_a_wording() {
+        let src = include_str!("parse.rs");
+        let src = &src[..src.find("\n#[cfg(test)]\nmod tests").unwrap()];
+        let mut asked = Vec::new();
+        for helper in [
+            ".int(", ".real(", ".yes(", ".code(", ".reals(", ".pair(", ".xyz(", ".ask(",
+        ] {
+            for (at, _) in src.match_indices(helper) {
+                let rest = src[at + helper.len()..].trim_start();
+                if let Some(lit) = rest.strip_prefix('"') {
+                    asked.push(&lit[..lit.find('"').unwrap()]);
+                }
+            }
+        }
+        // Ids passed through arrays (the 3D wall questions, the trapezoid points).
+        for id in [
+            "wall_slot.add",
+            "wall_hole.add",
+            "obstacle.start",
+            "obstacle.top_start",
+            "obstacle.top_end",
+            "obstacle.end",
+        ] {
+            asked.push(id);
+        }
+        assert!(asked.len() > 100, "{}", asked.len());
+        for id in &asked {
+            assert!(question_text(id, Dim::Two).is_some(), "{id}");
+        }
+        for id in question_ids() {
+            assert!(asked.contains(&id), "{id} is never asked");
+        }
+    }
+
+    #[test]
+    fn auto_body_type_rule() {
+        assert!(is_single_integer_line(
+            "1                    Type of Floating Object"
+        ));
+        assert!(is_single_integer_line("1"));
+        assert!(is_single_integer_line("1, (1) Square"));
+        assert!(!is_single_integer_line(
+            "0.06, 0.06, 0.06     Enter X, Y & Z"
+        ));
+        assert!(!is_single_integer_line("1 1 1   dims as integers"));
+        assert!(!is_single_integer_line("1.0   one real"));
+        assert!(!is_single_integer_line("3*0.06"));
+        assert!(!is_single_integer_line("   "));
+    }
+
+    #[test]
+    fn code_lists() {
+        assert_eq!(list_codes(&[1, 2, 3, 5]), "1, 2, 3 or 5");
+        assert_eq!(list_codes(&[1, 2]), "1 or 2");
+        assert_eq!(list_codes(&[1]), "1");
     }
 }

@@ -484,13 +484,14 @@ impl LdReader {
             let start = cur.col;
             if (c == b'\'' || c == b'"') && kind == Kind::Str {
                 let q = c;
-                let mut s = String::new();
+                // Bytes, not chars: the line is UTF-8 and the quotes are ASCII.
+                let mut sb = Vec::new();
                 let mut j = start + 1;
                 let mut closed = false;
                 while j < bytes.len() {
                     if bytes[j] == q {
                         if j + 1 < bytes.len() && bytes[j + 1] == q {
-                            s.push(q as char);
+                            sb.push(q);
                             j += 2;
                             continue;
                         }
@@ -498,9 +499,10 @@ impl LdReader {
                         j += 1;
                         break;
                     }
-                    s.push(bytes[j] as char);
+                    sb.push(bytes[j]);
                     j += 1;
                 }
+                let s = String::from_utf8_lossy(&sb).into_owned();
                 if !closed {
                     return Err(Error::parse(
                         self.loc(cur.line + 1, Some(start + 1)),

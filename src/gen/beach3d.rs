@@ -28,7 +28,11 @@ pub(crate) fn plane(
         for b in 0..nb {
             let (am, ap) = (idx((a - 1).max(0), b), idx((a + 1).min(na - 1), b));
             let (bm, bp) = (idx(a, (b - 1).max(0)), idx(a, (b + 1).min(nb - 1)));
-            let ptr = if t_is_a { [am, ap, bm, bp] } else { [bm, bp, am, ap] };
+            let ptr = if t_is_a {
+                [am, ap, bm, bp]
+            } else {
+                [bm, bp, am, ap]
+            };
             bld.boundary_with4(at(a, b), ptr);
         }
     }
@@ -62,8 +66,13 @@ pub(crate) fn beach_walls(bld: &mut Builder, c: &Consts, g: &BeachGeometry) -> B
     let dbc = c.bc == 2;
     // front (y = 0, n = +y: t along z, s along x) and back (n = −y: t along x, s along z)
     if g.periodic[1] == 0 {
-        for (yw, yo, front) in [(0.0, -0.5 * dy, true), (m as f64 * dy, (m as f64 + 0.5) * dy, false)] {
-            plane(bld, n + 1, l + 1, !front, &|a, b| [a as f64 * dx, yw, b as f64 * dz]);
+        for (yw, yo, front) in [
+            (0.0, -0.5 * dy, true),
+            (m as f64 * dy, (m as f64 + 0.5) * dy, false),
+        ] {
+            plane(bld, n + 1, l + 1, !front, &|a, b| {
+                [a as f64 * dx, yw, b as f64 * dz]
+            });
             if dbc {
                 plane(bld, n, l + 1, !front, &|a, b| {
                     [(a as f64 + 0.5) * dx, yo, (b as f64 - 0.5) * dz]
@@ -72,7 +81,10 @@ pub(crate) fn beach_walls(bld: &mut Builder, c: &Consts, g: &BeachGeometry) -> B
         }
     }
     // left (n = +x: t along y, s along z), right (n = −x: t along z, s along y)
-    for (left, xw, xo, kk) in [(true, 0.0, -0.5 * dx, 0), (false, n as f64 * dx, (n as f64 + 0.5) * dx, k0)] {
+    for (left, xw, xo, kk) in [
+        (true, 0.0, -0.5 * dx, 0),
+        (false, n as f64 * dx, (n as f64 + 0.5) * dx, k0),
+    ] {
         if left && g.wavemaker_added == 1 {
             continue;
         }
@@ -97,7 +109,11 @@ pub(crate) fn beach_walls(bld: &mut Builder, c: &Consts, g: &BeachGeometry) -> B
     });
     if dbc {
         plane(bld, n, m, true, &|a, b| {
-            [(a as f64 + 0.5) * dx, (b as f64 + 0.5) * dy, bed(a) - 0.5 * dz]
+            [
+                (a as f64 + 0.5) * dx,
+                (b as f64 + 0.5) * dy,
+                bed(a) - 0.5 * dz,
+            ]
         });
     }
     Bed {
@@ -107,7 +123,13 @@ pub(crate) fn beach_walls(bld: &mut Builder, c: &Consts, g: &BeachGeometry) -> B
 }
 
 /// A 3D paddle: the 2D column at each y line between YYmin and YYmax (n = +x).
-pub(crate) fn wavemaker(bld: &mut Builder, c: &Consts, shape: &PaddleShape, y: [f64; 2], z: [f64; 2]) {
+pub(crate) fn wavemaker(
+    bld: &mut Builder,
+    c: &Consts,
+    shape: &PaddleShape,
+    y: [f64; 2],
+    z: [f64; 2],
+) {
     let [dx, dy, dz] = c.d;
     let (j0, j1) = (nint(y[0] / dy), nint(y[1] / dy));
     let (k0, k1) = (nint(z[0] / dz), nint(z[1] / dz));
@@ -118,7 +140,11 @@ pub(crate) fn wavemaker(bld: &mut Builder, c: &Consts, shape: &PaddleShape, y: [
     if c.bc == 2 {
         plane(bld, j1 - j0 + 1, k1 - k0, true, &|a, b| {
             let zk = (b + k0) as f64 * dz;
-            [shape.x_at(zk) + 0.5 * dx, (a + j0) as f64 * dy + 0.5 * dy, zk + 0.5 * dz]
+            [
+                shape.x_at(zk) + 0.5 * dx,
+                (a + j0) as f64 * dy + 0.5 * dy,
+                zk + 0.5 * dz,
+            ]
         });
     }
 }
@@ -128,7 +154,11 @@ pub(crate) fn trapezoid(bld: &mut Builder, c: &Consts, t: &Trapezoid, y: [f64; 2
     let [dx, dy, _] = c.d;
     let (j0, j1) = (nint(y[0] / dy), nint(y[1] / dy));
     let nj = j1 - j0 + 1;
-    let faces: [(i64, i64, u8); 3] = [(t.i[0], t.i[1], 0), (t.i[1], t.i[2], 1), (t.i[2], t.i[3], 2)];
+    let faces: [(i64, i64, u8); 3] = [
+        (t.i[0], t.i[1], 0),
+        (t.i[1], t.i[2], 1),
+        (t.i[2], t.i[3], 2),
+    ];
     for (a0, a1, f) in faces {
         plane(bld, a1 - a0 + 1, nj, true, &|a, b| {
             let x = (a + a0) as f64 * dx;
@@ -218,7 +248,11 @@ pub(crate) fn wedge(
     });
     let n_top = ((w2.x_end - w2.x_face) / dxw) as i64;
     plane(bld, n_top, nj, true, &|a, b| {
-        [w2.x_face + (a + 1) as f64 * dxw, y0 + b as f64 * dyw, w2.z_top]
+        [
+            w2.x_face + (a + 1) as f64 * dxw,
+            y0 + b as f64 * dyw,
+            w2.z_top,
+        ]
     });
     let _ = c;
 }

@@ -100,7 +100,11 @@ pub(crate) fn fill_part(
             l_end += 1;
         }
         for j in m_ini..=m_end {
-            let y1 = if three { ymin + (j - m_ini) as f64 * dy } else { 0.0 };
+            let y1 = if three {
+                ymin + (j - m_ini) as f64 * dy
+            } else {
+                0.0
+            };
             for k in l_ini..=l_end {
                 let z1 = zinf + z0 + (k - l_ini) as f64 * dz;
                 if excl.excludes(c, x1, y1, z1) {

@@ -512,7 +512,10 @@ pub fn generate(case: &Case) -> Result<Generated> {
                 density: rho0 * sw,
                 specific_weight: sw,
                 friction: body.friction as f32,
-                centre: centre.iter().map(|&v| crate::io::Real::single(v as f32)).collect(),
+                centre: centre
+                    .iter()
+                    .map(|&v| crate::io::Real::single(v as f32))
+                    .collect(),
                 velocity: body.velocity.iter().map(|&v| v as f32).collect(),
                 omega: body.omega.iter().map(|&v| v as f32).collect(),
                 nb_fb: bld.len() as i32,
@@ -531,7 +534,8 @@ pub fn generate(case: &Case) -> Result<Generated> {
         ];
         let sw = body.specific_weight as f32;
         let mass = rho0 * sw * xd * zd;
-        let inertia = mass * (xd * xd + zd * zd) / 12.0 + mass * (shift[0] * shift[0] + shift[1] * shift[1]);
+        let inertia =
+            mass * (xd * xd + zd * zd) / 12.0 + mass * (shift[0] * shift[0] + shift[1] * shift[1]);
         let sq = objects::Square {
             corner,
             dims: [xd, zd],
@@ -558,7 +562,10 @@ pub fn generate(case: &Case) -> Result<Generated> {
             density: rho0 * sw,
             specific_weight: sw,
             friction: body.friction as f32,
-            centre: vec![crate::io::Real::single(centre[0]), crate::io::Real::single(centre[1])],
+            centre: vec![
+                crate::io::Real::single(centre[0]),
+                crate::io::Real::single(centre[1]),
+            ],
             velocity: vec![sq.velocity[0], sq.velocity[1]],
             omega: vec![sq.omega],
             nb_fb: bld.len() as i32,
@@ -587,7 +594,14 @@ pub fn generate(case: &Case) -> Result<Generated> {
                 last = Some(fill::fill_part(&mut bld, &c, r, 0.0, &excl, &mut log));
             }
             if let Some(r) = &g.water_inclined {
-                last = Some(fill::fill_part(&mut bld, &c, r, g.slope_deg, &excl, &mut log));
+                last = Some(fill::fill_part(
+                    &mut bld,
+                    &c,
+                    r,
+                    g.slope_deg,
+                    &excl,
+                    &mut log,
+                ));
             }
             if g.solitary.is_some() {
                 return Err(unsupported(case, "the solitary wave"));
@@ -689,7 +703,11 @@ fn make_indat(case: &Case, c: &Consts, np: usize, nb: usize, nbf: usize) -> Inda
     Indat {
         i_kernel: case.kernel,
         i_algorithm: case.algorithm,
-        i_density_filter: if case.riemann > 0 { 0 } else { case.density_filter },
+        i_density_filter: if case.riemann > 0 {
+            0
+        } else {
+            case.density_filter
+        },
         i_viscos: case.viscosity,
         i_bc: case.bc,
         i_periodic_x: periodic[0],
@@ -700,11 +718,19 @@ fn make_indat(case: &Case, c: &Consts, np: usize, nb: usize, nbf: usize) -> Inda
         h_swl: c.h_swl,
         b: c.b,
         gamma: c.gamma,
-        coef: if case.eos == 2 { 0.0 } else { case.coef_sound as f32 },
+        coef: if case.eos == 2 {
+            0.0
+        } else {
+            case.coef_sound as f32
+        },
         eps: 0.5,
         rho0: c.rho0,
         viscos_val: case.viscos_val as f32,
-        visc_wall: if case.bc == 2 { 0.0 } else { case.visc_wall as f32 },
+        visc_wall: if case.bc == 2 {
+            0.0
+        } else {
+            case.visc_wall as f32
+        },
         vlx: l[0] as f32,
         vly: l[1] as f32,
         vlz: l[2] as f32,
@@ -731,9 +757,17 @@ fn make_indat(case: &Case, c: &Consts, np: usize, nb: usize, nbf: usize) -> Inda
         i_tvd: case.itvd,
         beta_lim: case.beta_lim as f32,
         i_vort: case.vorticity,
-        ndt_verlet_perform: if case.algorithm == 2 { case.ndt_verlet_perform } else { 0 },
+        ndt_verlet_perform: if case.algorithm == 2 {
+            case.ndt_verlet_perform
+        } else {
+            0
+        },
         ndt_filter_perform: case.ndt_filter_perform,
-        ndt_dbc_perform: if case.bc == 1 { 0 } else { case.ndt_dbc_perform },
+        ndt_dbc_perform: if case.bc == 1 {
+            0
+        } else {
+            case.ndt_dbc_perform
+        },
         // SPHysicsgen_3D writes six more REAL(8) records; the real file holds 0, -1, 0, 0, 0,
         // 0 and the guide does not say what they are, so we write those values.
         extra: if three {
@@ -747,7 +781,11 @@ fn make_indat(case: &Case, c: &Consts, np: usize, nb: usize, nbf: usize) -> Inda
         } else {
             Vec::new()
         },
-        dialect: if three { Dialect::Legacy } else { Dialect::Modern },
+        dialect: if three {
+            Dialect::Legacy
+        } else {
+            Dialect::Modern
+        },
     }
 }
 

@@ -25,7 +25,11 @@ pub(crate) fn rect_obstacle(
     let d = [c.d[0] / nd, c.d[1] / nd, c.d[2] / nd];
     let three = c.dim == Dim::Three;
     let nx = nint((max[0] - min[0]) / d[0]);
-    let ny = if three { nint((max[1] - min[1]) / d[1]) } else { 0 };
+    let ny = if three {
+        nint((max[1] - min[1]) / d[1])
+    } else {
+        0
+    };
     let nz = nint((max[2] - min[2]) / d[2]);
     let lean = if (slope_deg - 90.0).abs() < 1e-9 {
         0.0
@@ -215,7 +219,10 @@ pub(crate) fn floating_square(b: &mut Builder, c: &Consts, s: &Square) {
             let (x, z) = if s.angle_deg == 0.0 {
                 (p[0], p[1])
             } else {
-                (s.centre[0] + rx * ca - rz * sa, s.centre[1] + rx * sa + rz * ca)
+                (
+                    s.centre[0] + rx * ca - rz * sa,
+                    s.centre[1] + rx * sa + rz * ca,
+                )
             };
             let u = s.velocity[0] - s.omega * (z - s.centre[1]);
             let w = s.velocity[1] + s.omega * (x - s.centre[0]);

@@ -48,10 +48,16 @@ pub(crate) fn box_walls(b: &mut Builder, c: &Consts, g: &BoxGeometry, log: &mut 
     let k0_right = nint(n as f64 * dx * tb / dz);
     if c.bc == 1 {
         if g.periodic[0] == 0 {
-            log.push(format!(" Left  wall (x = x1) starts at {:>12}", b.len() + 1));
+            log.push(format!(
+                " Left  wall (x = x1) starts at {:>12}",
+                b.len() + 1
+            ));
             let pts: Vec<_> = (0..=l).map(|k| [0.0, 0.0, k as f64 * dz]).collect();
             run(b, &pts, Pointers::Reverse);
-            log.push(format!(" Right wall (x = x2) starts at {:>12}", b.len() + 1));
+            log.push(format!(
+                " Right wall (x = x2) starts at {:>12}",
+                b.len() + 1
+            ));
             let pts: Vec<_> = (k0_right..=l)
                 .map(|k| [n as f64 * dx, 0.0, k as f64 * dz])
                 .collect();
@@ -65,9 +71,15 @@ pub(crate) fn box_walls(b: &mut Builder, c: &Consts, g: &BoxGeometry, log: &mut 
         return;
     }
     if g.periodic[0] == 0 {
-        log.push(format!(" Left  wall (x = x1) starts at {:>12}", b.len() + 1));
+        log.push(format!(
+            " Left  wall (x = x1) starts at {:>12}",
+            b.len() + 1
+        ));
         dbc_vertical(b, 0.0, -0.5 * dx, 0, l, dz);
-        log.push(format!(" Right wall (x = x2) starts at {:>12}", b.len() + 1));
+        log.push(format!(
+            " Right wall (x = x2) starts at {:>12}",
+            b.len() + 1
+        ));
         dbc_vertical(b, n as f64 * dx, (n as f64 + 0.5) * dx, k0_right, l, dz);
     }
     log.push(format!(" Bottom boundary starts at {:>20}", b.len() + 1));
@@ -180,17 +192,28 @@ pub(crate) fn beach_walls(
         let z_top = (n - n_start) as f64 * dx * tb;
         let k0 = nint(z_top / dz);
         if g.wavemaker_added == 0 {
-            log.push(format!(" Left  wall (x = x1) starts at {:>12}", b.len() + 1));
+            log.push(format!(
+                " Left  wall (x = x1) starts at {:>12}",
+                b.len() + 1
+            ));
             let pts: Vec<_> = (0..=l).map(|k| [0.0, 0.0, k as f64 * dz]).collect();
             run(b, &pts, Pointers::Reverse);
         }
-        log.push(format!(" Right wall (x = x2) starts at {:>12}", b.len() + 1));
-        let pts: Vec<_> = (k0..=l).map(|k| [n as f64 * dx, 0.0, k as f64 * dz]).collect();
+        log.push(format!(
+            " Right wall (x = x2) starts at {:>12}",
+            b.len() + 1
+        ));
+        let pts: Vec<_> = (k0..=l)
+            .map(|k| [n as f64 * dx, 0.0, k as f64 * dz])
+            .collect();
         run(b, &pts, Pointers::Forward);
         log.push(format!(" Bottom boundary starts at {:>20}", b.len() + 1));
         let pts: Vec<_> = (0..=n1).map(|i| [i as f64 * dx, 0.0, 0.0]).collect();
         run(b, &pts, Pointers::Forward);
-        log.push(format!(" Inclined Plane boundary starts at {:>12}", b.len() + 1));
+        log.push(format!(
+            " Inclined Plane boundary starts at {:>12}",
+            b.len() + 1
+        ));
         let pts: Vec<_> = (n_start..=n)
             .map(|i| [i as f64 * dx, 0.0, (i - n_start) as f64 * dx * tb])
             .collect();
@@ -204,14 +227,23 @@ pub(crate) fn beach_walls(
         let z_top = (n - n1) as f64 * dx * tb;
         let k0 = nint(z_top / dz);
         if g.wavemaker_added == 0 {
-            log.push(format!(" Left  wall (x = x1) starts at {:>12}", b.len() + 1));
+            log.push(format!(
+                " Left  wall (x = x1) starts at {:>12}",
+                b.len() + 1
+            ));
             dbc_vertical(b, 0.0, -0.5 * dx, 0, l, dz);
         }
-        log.push(format!(" Right wall (x = x2) starts at {:>12}", b.len() + 1));
+        log.push(format!(
+            " Right wall (x = x2) starts at {:>12}",
+            b.len() + 1
+        ));
         dbc_vertical(b, n as f64 * dx, (n as f64 + 0.5) * dx, k0, l, dz);
         log.push(format!(" Bottom boundary starts at {:>20}", b.len() + 1));
         dbc_bottom(b, c, 1, n1 - 1, 0, n1 - 1, 0, 0.0);
-        log.push(format!(" Inclined Plane boundary starts at {:>12}", b.len() + 1));
+        log.push(format!(
+            " Inclined Plane boundary starts at {:>12}",
+            b.len() + 1
+        ));
         dbc_bottom(b, c, n1 + 1, n - 1, n1, n - 1, n1, tb);
         BeachBed {
             x_start: n1 as f64 * dx,
