@@ -50,6 +50,42 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = FbTypeArg::Auto)]
         fbtype: FbTypeArg,
     },
+    /// Run the SPH solver on a case folder like SPHYSICS_2D/3D (INDAT, IPART, ... in DIR);
+    /// writes PART_nnnn, DT, ENERGY, RESTART, EPART there at SPHysics' output times.
+    Run {
+        /// The case folder.
+        #[arg(default_value = ".")]
+        dir: PathBuf,
+        /// Worker threads (default: all cores). Results do not depend on it.
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Override INDAT's end time tmax (s).
+        #[arg(long)]
+        tmax: Option<f64>,
+        /// Fix an SPHysics quirk: time-f64, beeman, morris-sound-speed, all (repeatable).
+        #[arg(long = "fix")]
+        fixes: Vec<String>,
+    },
+    /// Generate a case file into DIR and run it (the CaseN_unix_gfortran.bat equivalent).
+    Case {
+        /// The Case file.
+        case_file: PathBuf,
+        /// Output folder.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Which generator flow (2 or 3).
+        #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+        dim: u8,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Override the end time (s).
+        #[arg(long)]
+        tmax: Option<f64>,
+        /// Fix an SPHysics quirk (repeatable).
+        #[arg(long = "fix")]
+        fixes: Vec<String>,
+    },
     /// Convert a particle file (IPART / PART_nnnn / DETPART_nnnn / EPART) between the legacy
     /// text format and the binary (Fortran unformatted sequential) variant.
     Convert {
@@ -143,6 +179,66 @@ pub fn run_gen(dim: u8, case_file: Option<&Path>, output: &Path, fbtype: FbTypeA
     Ok(())
 }
 
+/// Runs the solver (the `run` subcommand and the SPHysics_2D/3D binaries).
+pub fn run_solver(
+    dir: &Path,
+    threads: Option<usize>,
+    tmax: Option<f64>,
+    fixes: &[String],
+) -> Result<()> {
+    use crate::solver::run::{run, Fixes, RunOptions};
+    let mut f = Fixes::default();
+    for name in fixes {
+        f.set(name).map_err(|m| Error::Unsupported {
+            location: crate::error::Location::new("--fix", 0),
+            message: m,
+        })?;
+    }
+    if let Some(n) = threads {
+        // A second call fails harmlessly when a pool already exists.
+        let _ = rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global();
+    }
+    let cpu0 = cpu_seconds();
+    let s = run(&RunOptions {
+        dir: dir.to_path_buf(),
+        tmax,
+        fixes: f,
+        verbose: false,
+        ..Default::default()
+    })?;
+    let cpu = cpu_seconds() - cpu0;
+    eprintln!(
+        "done: {} steps, t = {:.6} s, {} particles, {} lost; wall {:.2} s, CPU {:.2} s, {:.3} µs CPU per particle-step",
+        s.steps,
+        s.time,
+        s.np,
+        s.lost,
+        s.wall_s,
+        cpu,
+        1e6 * cpu / (s.np as f64 * s.steps.max(1) as f64)
+    );
+    eprintln!(
+        "outputs (PART_nnnn, DT, ENERGY, RESTART, EPART) are in {}",
+        dir.display()
+    );
+    Ok(())
+}
+
+/// Process CPU time (user + system) in seconds, from /proc/self/stat (0 elsewhere).
+pub fn cpu_seconds() -> f64 {
+    let Ok(s) = std::fs::read_to_string("/proc/self/stat") else {
+        return 0.0;
+    };
+    let rest = s.rsplit(')').next().unwrap_or("");
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let tick = 100.0;
+    let ut: f64 = f.get(11).and_then(|v| v.parse().ok()).unwrap_or(0.0);
+    let st: f64 = f.get(12).and_then(|v| v.parse().ok()).unwrap_or(0.0);
+    (ut + st) / tick
+}
+
 /// Runs a parsed command line; returns the process exit code.
 pub fn run(cli: Cli) -> Result<i32> {
     match cli.command {
@@ -167,6 +263,27 @@ pub fn run(cli: Cli) -> Result<i32> {
             fbtype,
         } => {
             run_gen(dim, case_file.as_deref(), &output, fbtype)?;
+            Ok(0)
+        }
+        Command::Run {
+            dir,
+            threads,
+            tmax,
+            fixes,
+        } => {
+            run_solver(&dir, threads, tmax, &fixes)?;
+            Ok(0)
+        }
+        Command::Case {
+            case_file,
+            output,
+            dim,
+            threads,
+            tmax,
+            fixes,
+        } => {
+            run_gen(dim, Some(&case_file), &output, FbTypeArg::Auto)?;
+            run_solver(&output, threads, tmax, &fixes)?;
             Ok(0)
         }
         Command::Convert {

@@ -16,5 +16,6 @@ pub mod fortran;
 pub mod gen;
 pub mod info;
 pub mod io;
+pub mod solver;
 
 pub use error::{Error, Location, Result};

@@ -1,0 +1,157 @@
+//! The one place where a case's options become concrete types (SPHysicsgen's "compile only
+//! the chosen files", done with generics): kernel × kernel correction × viscosity → one
+//! monomorphised force pass behind a [`Physics`] object called once per pass.
+
+use super::correction::{Correction, Kc, Kgc, NoCorrection};
+use super::filter;
+use super::forces::{self, PassConsts};
+use super::kernel::{CubicSpline, Gaussian, Kernel, Quadratic, Wendland};
+use super::neighbours::{Neighbours, Periodic};
+use super::viscosity::{Artificial, Laminar, LaminarSps, Viscosity};
+use super::State;
+use crate::error::{Error, Location, Result};
+use crate::io::indat::Indat;
+use nalgebra::SMatrix;
+use std::marker::PhantomData;
+use std::path::Path;
+
+/// The per-pass physics of a case: force evaluation and density filters.
+pub trait Physics<const D: usize>: Send + Sync {
+    /// One force evaluation (KGC pre-pass included); returns `visc_dt`.
+    fn forces(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) -> f64;
+    /// Shepard filter.
+    fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>);
+    /// MLS filter.
+    fn mls(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>);
+    /// W(0).
+    fn w0(&self) -> f64;
+    /// A name for logs: kernel / correction / viscosity.
+    fn describe(&self) -> String;
+}
+
+struct Concrete<K, C, V> {
+    k: K,
+    visc: V,
+    pc: PassConsts,
+    eta2: f64,
+    names: [&'static str; 3],
+    _c: PhantomData<C>,
+}
+
+impl<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize> Physics<D>
+    for Concrete<K, C, V>
+{
+    fn forces(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) -> f64 {
+        let kgc: Vec<SMatrix<f64, D, D>> = if C::CODE == 2 {
+            forces::kgc_matrices(s, nl, &self.k, per)
+        } else {
+            Vec::new()
+        };
+        forces::pass::<K, C, V, D>(s, nl, &self.k, &self.visc, per, &kgc, &self.pc, self.eta2)
+    }
+    fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) {
+        filter::shepard(s, nl, &self.k, per);
+    }
+    fn mls(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) {
+        filter::mls(s, nl, &self.k, per);
+    }
+    fn w0(&self) -> f64 {
+        self.k.w0()
+    }
+    fn describe(&self) -> String {
+        self.names.join(" / ")
+    }
+}
+
+fn bad(file: &Path, rec: usize, name: &str, v: i32, what: &str) -> Error {
+    Error::parse(
+        Location::new(file, rec),
+        format!("INDAT record {rec} ({name})"),
+        what.to_string(),
+        v.to_string(),
+    )
+}
+
+fn with_visc<K: Kernel, C: Correction<D>, const D: usize>(
+    d: &Indat,
+    file: &Path,
+    k: K,
+    names: [&'static str; 2],
+    pc: PassConsts,
+) -> Result<Box<dyn Physics<D>>> {
+    let h = f64::from(d.h);
+    let eta2 = 0.01 * h * h;
+    let nu = f64::from(d.viscos_val);
+    let lam = Laminar { nu, eta2 };
+    fn mk<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
+        k: K,
+        visc: V,
+        pc: PassConsts,
+        eta2: f64,
+        names: [&'static str; 3],
+    ) -> Box<dyn Physics<D>> {
+        Box::new(Concrete::<K, C, V> {
+            k,
+            visc,
+            pc,
+            eta2,
+            names,
+            _c: PhantomData,
+        })
+    }
+    Ok(match d.i_viscos {
+        1 => mk::<K, C, _, D>(
+            k,
+            Artificial { alpha: nu, h, eta2 },
+            pc,
+            eta2,
+            [names[0], names[1], "artificial"],
+        ),
+        2 => mk::<K, C, _, D>(k, lam, pc, eta2, [names[0], names[1], "laminar"]),
+        3 => mk::<K, C, _, D>(
+            k,
+            LaminarSps { laminar: lam },
+            pc,
+            eta2,
+            [names[0], names[1], "laminar + SPS"],
+        ),
+        v => return Err(bad(file, 4, "i_viscos", v, "1, 2 or 3")),
+    })
+}
+
+fn with_correction<K: Kernel, const D: usize>(
+    d: &Indat,
+    file: &Path,
+    k: K,
+    name: &'static str,
+    pc: PassConsts,
+) -> Result<Box<dyn Physics<D>>> {
+    match d.i_kernel_correction {
+        0 => with_visc::<K, NoCorrection, D>(d, file, k, [name, "no correction"], pc),
+        1 => with_visc::<K, Kc, D>(d, file, k, [name, "KC"], pc),
+        2 => with_visc::<K, Kgc, D>(d, file, k, [name, "KGC"], pc),
+        v => Err(bad(file, 40, "i_kernelcorrection", v, "0, 1 or 2")),
+    }
+}
+
+/// Builds the physics of a case from its INDAT.
+pub fn physics<const D: usize>(d: &Indat, file: &Path) -> Result<Box<dyn Physics<D>>> {
+    let h = f64::from(d.h);
+    let dp = if D == 3 {
+        (d.dx * d.dx + d.dy * d.dy + d.dz * d.dz).sqrt() / 2.0
+    } else {
+        (d.dx * d.dx + d.dz * d.dz).sqrt() / 2.0
+    };
+    let pc = PassConsts {
+        eps: f64::from(d.eps),
+        smag: (0.12 * dp).powi(2),
+        blin: 2.0 / 3.0 * 0.0066 * dp * dp,
+    };
+    match d.i_kernel {
+        1 => with_correction::<Gaussian, D>(d, file, Gaussian::new(h, D), "Gaussian", pc),
+        2 => with_correction::<Quadratic, D>(d, file, Quadratic::new(h, D), "quadratic", pc),
+        3 => with_correction::<CubicSpline, D>(d, file, CubicSpline::new(h, D), "cubic spline", pc),
+        5 => with_correction::<Wendland, D>(d, file, Wendland::new(h, D), "Wendland", pc),
+        v => Err(bad(file, 1, "i_kernel", v, "1, 2, 3 or 5")),
+    }
+}

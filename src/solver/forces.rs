@@ -1,0 +1,194 @@
+//! The pair-interaction pass (ALGORITHMS.md §5, dynamic boundaries §16), in gather form: each
+//! particle sums over its own neighbour list and writes only its own rates, so the result does
+//! not depend on the thread count. Generic over kernel, kernel correction and viscosity: the
+//! options are resolved before the loop, which holds only the physics' own branches.
+
+use super::correction::{kgc_inverse, Correction};
+use super::kernel::Kernel;
+use super::neighbours::{Neighbours, Periodic};
+use super::viscosity::{sps_stress, Pair, Viscosity};
+use super::State;
+use nalgebra::{SMatrix, SVector};
+use rayon::prelude::*;
+
+/// Per-pass constants.
+#[derive(Debug, Clone, Copy)]
+pub struct PassConsts {
+    /// XSPH ε. SPHysics: `eps`.
+    pub eps: f64,
+    /// SPS (0.12 Δl)². SPHysics: `Smag`.
+    pub smag: f64,
+    /// SPS (2/3)·0.0066·Δl². SPHysics: `Blin_const`.
+    pub blin: f64,
+}
+
+#[derive(Clone, Copy)]
+struct Rates<const D: usize> {
+    acc: SVector<f64, D>,
+    rdot: f64,
+    tedot: f64,
+    ux: SVector<f64, D>,
+    visc_dt: f64,
+    shepard: f64,
+    grad: SMatrix<f64, D, D>,
+}
+
+/// KGC pre-pass: M_a = −Σ V_b ∇W ⊗ r_ab over the pass's pairs, then L_a = M_a⁻¹ for fluid.
+pub fn kgc_matrices<K: Kernel, const D: usize>(
+    s: &State<D>,
+    nl: &Neighbours,
+    k: &K,
+    per: &Periodic<D>,
+) -> Vec<SMatrix<f64, D, D>> {
+    (0..s.len())
+        .into_par_iter()
+        .map(|a| {
+            if a < s.nb || s.iflag[a] == 0 {
+                return SMatrix::identity();
+            }
+            let mut m = SMatrix::<f64, D, D>::zeros();
+            for &b in nl.of(a) {
+                let b = b as usize;
+                let d = per.delta(&s.x[a], &s.x[b]);
+                let r = d.norm();
+                let g = k.f(r) * d;
+                m -= s.vol[b] * g * d.transpose();
+            }
+            kgc_inverse(&m)
+        })
+        .collect()
+}
+
+/// One force evaluation: fills `acc` (without gravity), `rdot`, `tedot`, `xcor`, and for SPS the
+/// new stress; returns the pass's `visc_dt` (signed maximum of r·v/(r² + η²)).
+#[allow(clippy::too_many_arguments)]
+pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
+    s: &mut State<D>,
+    nl: &Neighbours,
+    k: &K,
+    visc: &V,
+    per: &Periodic<D>,
+    kgc: &[SMatrix<f64, D, D>],
+    pc: &PassConsts,
+    eta2: f64,
+) -> f64 {
+    let n = s.len();
+    let pr: Vec<f64> = (0..n).map(|a| s.p[a] / (s.rho[a] * s.rho[a])).collect();
+    let tensile = k.tensile_w();
+    let identity = SMatrix::<f64, D, D>::identity();
+    let zero_tau = SMatrix::<f64, D, D>::zeros();
+    let nb = s.nb;
+    let st = &*s;
+    let rates: Vec<Rates<D>> = (0..n)
+        .into_par_iter()
+        .map(|a| {
+            let mut r = Rates {
+                acc: SVector::zeros(),
+                rdot: 0.0,
+                tedot: 0.0,
+                ux: SVector::zeros(),
+                visc_dt: 0.0,
+                shepard: 0.0,
+                grad: SMatrix::zeros(),
+            };
+            if st.iflag[a] == 0 {
+                return r;
+            }
+            let la = if C::CODE == 2 && !kgc.is_empty() {
+                &kgc[a]
+            } else {
+                &identity
+            };
+            let tau_a = if V::SPS { &st.tau[a] } else { &zero_tau };
+            let ra = if tensile.is_some() {
+                tensile_r(st.p[a], pr[a])
+            } else {
+                0.0
+            };
+            for &b in nl.of(a) {
+                let b = b as usize;
+                let d = per.delta(&st.x[a], &st.x[b]);
+                let r2 = d.norm_squared();
+                let dist = r2.sqrt();
+                let w = k.w(dist);
+                let g = C::grad(la, k.f(dist) * d);
+                let dv = st.v[a] - st.v[b];
+                let dot = d.dot(&dv);
+                let vd = dot / (r2 + eta2);
+                if vd > r.visc_dt {
+                    r.visc_dt = vd;
+                }
+                let mut p_v = pr[a] + pr[b];
+                if let Some(wdp) = tensile {
+                    let f = (w / wdp).powi(4);
+                    p_v += (ra + tensile_r(st.p[b], pr[b])) * f;
+                }
+                let m_b = st.m[b];
+                r.acc -= m_b * p_v * g;
+                let tau_b = if V::SPS { &st.tau[b] } else { &zero_tau };
+                let pair = Pair {
+                    dv,
+                    rab: d,
+                    r2,
+                    g,
+                    rho: [st.rho[a], st.rho[b]],
+                    c_bar: 0.5 * (st.c[a] + st.c[b]),
+                    dot,
+                    m_b,
+                };
+                let (va, term2) = visc.pair(&pair, [tau_a, tau_b]);
+                r.acc += va;
+                let gdv = g.dot(&dv);
+                r.tedot += m_b * (0.5 * p_v * gdv + term2);
+                r.rdot += m_b * gdv;
+                let rho_bar = 0.5 * (st.rho[a] + st.rho[b]);
+                r.ux -= m_b * w * dv / rho_bar;
+                if C::CODE == 1 && b >= nb {
+                    r.shepard += w * st.vol[b];
+                }
+                if V::SPS {
+                    r.grad -= st.vol[b] * dv * g.transpose();
+                }
+            }
+            r
+        })
+        .collect();
+    let mut visc_dt = 0.0f64;
+    let w0 = k.w0();
+    for (a, r) in rates.iter().enumerate() {
+        s.acc[a] = r.acc;
+        s.rdot[a] = r.rdot;
+        s.tedot[a] = r.tedot;
+        let mut xcor = pc.eps * r.ux;
+        if C::CODE == 1 && a >= nb {
+            let sum = r.shepard + w0 * s.m[a] / s.rho[a];
+            if sum >= 0.1 {
+                xcor /= sum;
+            }
+        }
+        s.xcor[a] = xcor;
+        if r.visc_dt > visc_dt {
+            visc_dt = r.visc_dt;
+        }
+    }
+    if V::SPS {
+        for (a, r) in rates.iter().enumerate() {
+            s.tau[a] = if a >= nb {
+                sps_stress(&r.grad, pc.smag, pc.blin) / s.rho[a]
+            } else {
+                SMatrix::zeros()
+            };
+        }
+    }
+    visc_dt
+}
+
+/// Monaghan's tensile term R for one particle: 0.01·P/ρ² when P > 0, else 0.2·|P/ρ²|.
+#[inline(always)]
+fn tensile_r(p: f64, pr: f64) -> f64 {
+    if p > 0.0 {
+        0.01 * pr
+    } else {
+        0.2 * pr.abs()
+    }
+}

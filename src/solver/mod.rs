@@ -1,0 +1,77 @@
+//! The SPHysics solver in Rust: weakly-compressible SPH in 2D and 3D from one code generic
+//! over the dimension `D` (ALGORITHMS.md §2–§22).
+//!
+//! Per-pair options (kernel, kernel correction, viscosity) are type parameters of the force
+//! pass, resolved once in [`dispatch`]; per-step options (integrator, filter, DBC cadence,
+//! outputs) are enums matched once per step. State is f64 (the Fortran keeps most of it in
+//! REAL(4), so digits differ at the 1e-7 relative level); the simulated time and dt are kept in
+//! f32 as SPHysics does (its output cadence depends on that), unless the `time-f64` fix is on.
+
+pub mod correction;
+pub mod dispatch;
+pub mod eos;
+pub mod filter;
+pub mod forces;
+pub mod kernel;
+pub mod neighbours;
+pub mod run;
+pub mod viscosity;
+
+use nalgebra::{SMatrix, SVector};
+
+/// Particle state, one Vec per attribute, boundary particles first (`0..nb`), then fluid.
+/// SPHysics' names in brackets.
+#[derive(Debug, Clone)]
+pub struct State<const D: usize> {
+    /// Number of boundary particles [`nb`].
+    pub nb: usize,
+    /// Number of fixed boundary particles [`nbf`].
+    pub nbf: usize,
+    /// Positions [`xp`, (`yp`,) `zp`]; the last component is vertical.
+    pub x: Vec<SVector<f64, D>>,
+    /// Velocities [`up`, (`vp`,) `wp`].
+    pub v: Vec<SVector<f64, D>>,
+    /// Density [`rhop`].
+    pub rho: Vec<f64>,
+    /// Pressure [`p`].
+    pub p: Vec<f64>,
+    /// Sound speed [`cs`].
+    pub c: Vec<f64>,
+    /// Mass [`pm`].
+    pub m: Vec<f64>,
+    /// Volume m/ρ [`pVol`].
+    pub vol: Vec<f64>,
+    /// Thermal energy [`TEp`].
+    pub te: Vec<f64>,
+    /// 1 active, 0 parked after leaving the domain [`iflag`].
+    pub iflag: Vec<u8>,
+    /// Acceleration without gravity (pair sum) [`ax`, `az`], then with gravity [`udot`].
+    pub acc: Vec<SVector<f64, D>>,
+    /// Density rate [`rdot`].
+    pub rdot: Vec<f64>,
+    /// Thermal-energy rate [`TEdot`].
+    pub tedot: Vec<f64>,
+    /// XSPH correction ε Σ … [`xcor`, `zcor`].
+    pub xcor: Vec<SVector<f64, D>>,
+    /// SPS stress τ/ρ of the last force evaluation (zeros unless SPS).
+    pub tau: Vec<SMatrix<f64, D, D>>,
+}
+
+impl<const D: usize> State<D> {
+    /// Number of particles [`np`].
+    pub fn len(&self) -> usize {
+        self.x.len()
+    }
+
+    /// True without particles.
+    pub fn is_empty(&self) -> bool {
+        self.x.is_empty()
+    }
+
+    /// Gravity as a vector (0, …, −g).
+    pub fn gravity(g: f64) -> SVector<f64, D> {
+        let mut v = SVector::zeros();
+        v[D - 1] = -g;
+        v
+    }
+}

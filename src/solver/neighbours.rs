@@ -1,0 +1,201 @@
+//! Cell-linked neighbour search (cells of side 2h; ALGORITHMS.md §4): a gather list per
+//! particle, built in parallel and in a fixed order (cells, then index), so results do not
+//! depend on the thread count. The grid follows the particles (it grows when the fluid rises
+//! above the initial domain, SPHysics' Z+ extension) and wraps in periodic directions.
+
+use nalgebra::SVector;
+use rayon::prelude::*;
+
+/// Periodic images: the period per axis (0 = not periodic).
+#[derive(Debug, Clone, Copy)]
+pub struct Periodic<const D: usize> {
+    /// Period length per axis, 0 where the axis is not periodic.
+    pub length: [f64; D],
+    /// Lower bound of the periodic interval per axis.
+    pub min: [f64; D],
+}
+
+impl<const D: usize> Periodic<D> {
+    /// No periodic axis.
+    pub fn none() -> Self {
+        Self {
+            length: [0.0; D],
+            min: [0.0; D],
+        }
+    }
+
+    /// r_a − r_b with the minimum-image convention on periodic axes.
+    #[inline(always)]
+    pub fn delta(&self, a: &SVector<f64, D>, b: &SVector<f64, D>) -> SVector<f64, D> {
+        let mut d = a - b;
+        for k in 0..D {
+            let l = self.length[k];
+            if l > 0.0 {
+                if d[k] > 0.5 * l {
+                    d[k] -= l;
+                } else if d[k] < -0.5 * l {
+                    d[k] += l;
+                }
+            }
+        }
+        d
+    }
+}
+
+/// Neighbour lists in CSR form.
+#[derive(Debug, Default, Clone)]
+pub struct Neighbours {
+    /// Start of each particle's list in `list` (len n + 1).
+    pub start: Vec<usize>,
+    /// Neighbour indices.
+    pub list: Vec<u32>,
+}
+
+impl Neighbours {
+    /// Neighbours of particle a.
+    #[inline(always)]
+    pub fn of(&self, a: usize) -> &[u32] {
+        &self.list[self.start[a]..self.start[a + 1]]
+    }
+
+    /// Average list length.
+    pub fn mean(&self) -> f64 {
+        self.list.len() as f64 / (self.start.len().max(2) - 1) as f64
+    }
+}
+
+/// Builds the lists of every particle with `active[a]`, holding the active particles b ≠ a
+/// with 1e-18 < r² < (2h)²; `want(a, b)` filters pairs (e.g. no boundary-boundary pairs).
+pub fn build<const D: usize>(
+    x: &[SVector<f64, D>],
+    active: &[bool],
+    h: f64,
+    per: &Periodic<D>,
+    want: &(dyn Fn(usize, usize) -> bool + Sync),
+) -> Neighbours {
+    let n = x.len();
+    let cell = 2.0 * h;
+    let mut lo = [f64::INFINITY; D];
+    let mut hi = [f64::NEG_INFINITY; D];
+    for (i, p) in x.iter().enumerate() {
+        if active[i] {
+            for k in 0..D {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+    }
+    let mut ncell = [1usize; D];
+    for k in 0..D {
+        if per.length[k] > 0.0 {
+            lo[k] = per.min[k];
+            ncell[k] = ((per.length[k] / cell) as usize).max(1);
+        } else if hi[k] >= lo[k] {
+            ncell[k] = ((hi[k] - lo[k]) / cell) as usize + 1;
+        }
+    }
+    let index = |p: &SVector<f64, D>| -> [usize; D] {
+        let mut c = [0usize; D];
+        for k in 0..D {
+            let v = ((p[k] - lo[k]) / cell).floor();
+            c[k] = (v.max(0.0) as usize).min(ncell[k] - 1);
+        }
+        c
+    };
+    let linear = |c: &[usize; D]| -> usize {
+        let mut l = 0;
+        for k in (0..D).rev() {
+            l = l * ncell[k] + c[k];
+        }
+        l
+    };
+    let total: usize = ncell.iter().product();
+    let mut count = vec![0usize; total + 1];
+    let cells: Vec<usize> = x
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            if active[i] {
+                linear(&index(p))
+            } else {
+                usize::MAX
+            }
+        })
+        .collect();
+    for &c in &cells {
+        if c != usize::MAX {
+            count[c + 1] += 1;
+        }
+    }
+    for c in 0..total {
+        count[c + 1] += count[c];
+    }
+    let mut fill = count.clone();
+    let mut sorted = vec![0u32; count[total]];
+    for (i, &c) in cells.iter().enumerate() {
+        if c != usize::MAX {
+            sorted[fill[c]] = i as u32;
+            fill[c] += 1;
+        }
+    }
+    let h2 = 4.0 * h * h;
+    let per_particle: Vec<Vec<u32>> = (0..n)
+        .into_par_iter()
+        .map(|a| {
+            let mut out = Vec::new();
+            if !active[a] {
+                return out;
+            }
+            let ca = index(&x[a]);
+            let stencil = 3usize.pow(D as u32);
+            let mut seen_cells: Vec<usize> = Vec::with_capacity(stencil);
+            for s in 0..stencil {
+                let mut c = [0usize; D];
+                let mut t = s;
+                let mut ok = true;
+                for k in 0..D {
+                    let off = (t % 3) as i64 - 1;
+                    t /= 3;
+                    let mut v = ca[k] as i64 + off;
+                    if per.length[k] > 0.0 {
+                        v = v.rem_euclid(ncell[k] as i64);
+                    } else if v < 0 || v >= ncell[k] as i64 {
+                        ok = false;
+                        break;
+                    }
+                    c[k] = v as usize;
+                }
+                if !ok {
+                    continue;
+                }
+                let l = linear(&c);
+                if seen_cells.contains(&l) {
+                    continue;
+                }
+                seen_cells.push(l);
+            }
+            seen_cells.sort_unstable();
+            for l in seen_cells {
+                for &b in &sorted[count[l]..count[l + 1]] {
+                    let b = b as usize;
+                    if b == a || !want(a, b) {
+                        continue;
+                    }
+                    let r2 = per.delta(&x[a], &x[b]).norm_squared();
+                    if r2 > 1e-18 && r2 < h2 {
+                        out.push(b as u32);
+                    }
+                }
+            }
+            out
+        })
+        .collect();
+    let mut start = Vec::with_capacity(n + 1);
+    start.push(0);
+    let mut list = Vec::with_capacity(per_particle.iter().map(Vec::len).sum());
+    for v in per_particle {
+        list.extend_from_slice(&v);
+        start.push(list.len());
+    }
+    Neighbours { start, list }
+}

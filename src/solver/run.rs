@@ -1,0 +1,1028 @@
+//! The main loop (ALGORITHMS.md §3), the integrators (§13), the variable time step (§14),
+//! `check_limits` (§19) and the legacy outputs at SPHysics' times (FORMATS.md §6).
+
+use super::dispatch::{physics, Physics};
+use super::eos::{Eos, IdealGas, Morris, Tait};
+use super::filter::Filter;
+use super::neighbours::{self, Neighbours, Periodic};
+use super::State;
+use crate::error::{Error, Location, Result};
+use crate::io::dt::{Dt, DtRow, HEADER};
+use crate::io::energy::Energy;
+use crate::io::indat::Indat;
+use crate::io::part::Particles;
+use crate::io::restart::Restart;
+use crate::io::Dim;
+use nalgebra::{SMatrix, SVector};
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+/// Switches that fix SPHysics quirks (ALGORITHMS.md §25). By default every quirk is
+/// reproduced, because that is what users compare against. SPHysics: none (`--fix NAME`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Fixes {
+    /// Accumulate `time` in f64 instead of REAL(4) (§25 item 2).
+    pub time_f64: bool,
+    /// Beeman: keep dt_p/dt_c as state initialised to the INDAT dt (item 4); without it the
+    /// original never advances time and the run is refused.
+    pub beeman: bool,
+    /// Morris EoS: give it the sound speed √(γB/ρ0) (item 3); without it p ≡ 0 and the run is
+    /// refused.
+    pub morris_sound_speed: bool,
+}
+
+impl Fixes {
+    /// Parses a `--fix` name.
+    pub fn set(&mut self, name: &str) -> std::result::Result<(), String> {
+        match name {
+            "time-f64" => self.time_f64 = true,
+            "beeman" => self.beeman = true,
+            "morris-sound-speed" => self.morris_sound_speed = true,
+            "all" => {
+                self.time_f64 = true;
+                self.beeman = true;
+                self.morris_sound_speed = true;
+            }
+            _ => {
+                return Err(format!(
+                    "unknown fix '{name}' (known: time-f64, beeman, morris-sound-speed, all)"
+                ))
+            }
+        }
+        Ok(())
+    }
+}
+
+/// How to run a case.
+#[derive(Debug, Clone, Default)]
+pub struct RunOptions {
+    /// The case folder (INDAT, IPART, ...; outputs are written there).
+    pub dir: PathBuf,
+    /// Override INDAT's tmax.
+    pub tmax: Option<f64>,
+    /// Stop after this many steps (benchmarks); no EPART then unless the run ended.
+    pub max_steps: Option<u64>,
+    /// Quirk fixes.
+    pub fixes: Fixes,
+    /// Do not write output files (benchmarks).
+    pub no_output: bool,
+    /// Print SPHysics-like progress lines on stdout.
+    pub verbose: bool,
+}
+
+/// What a run did.
+#[derive(Debug, Clone, Default)]
+pub struct RunSummary {
+    /// Particles.
+    pub np: usize,
+    /// Steps taken.
+    pub steps: u64,
+    /// Simulated time reached.
+    pub time: f64,
+    /// Particles parked after leaving the domain.
+    pub lost: usize,
+    /// Wall-clock seconds in the main loop.
+    pub wall_s: f64,
+    /// Mean neighbours per particle (last force evaluation).
+    pub mean_neighbours: f64,
+    /// Pair interactions evaluated (gather form counts each pair from both sides).
+    pub interactions: u64,
+}
+
+#[derive(Debug, Clone, Copy)]
+enum EosKind {
+    Tait(Tait),
+    Morris(Morris),
+    Ideal(IdealGas),
+}
+
+impl EosKind {
+    fn apply<const D: usize>(&self, s: &mut State<D>, range: std::ops::Range<usize>) {
+        fn go<E: Eos, const D: usize>(e: &E, s: &mut State<D>, r: std::ops::Range<usize>) {
+            for a in r {
+                let (p, c) = e.pc(s.rho[a], s.te[a]);
+                s.p[a] = p;
+                s.c[a] = c;
+            }
+        }
+        match self {
+            EosKind::Tait(e) => go(e, s, range),
+            EosKind::Morris(e) => go(e, s, range),
+            EosKind::Ideal(e) => go(e, s, range),
+        }
+    }
+}
+
+/// The integrator, chosen once per run and matched once per step. SPHysics: `i_algorithm`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Integrator {
+    PredictorCorrector,
+    Verlet,
+    Symplectic,
+    Beeman,
+}
+
+struct Sim<const D: usize> {
+    s: State<D>,
+    phys: Box<dyn Physics<D>>,
+    eos: EosKind,
+    per: Periodic<D>,
+    d: Indat,
+    h: f64,
+    g: SVector<f64, D>,
+    integ: Integrator,
+    filter: Filter,
+    dbc: bool,
+    // saved states
+    x_o: Vec<SVector<f64, D>>,
+    v_o: Vec<SVector<f64, D>>,
+    rho_o: Vec<f64>,
+    te_o: Vec<f64>,
+    v_m1: Vec<SVector<f64, D>>,
+    rho_m1: Vec<f64>,
+    te_m1: Vec<f64>,
+    udot_o: Vec<SVector<f64, D>>,
+    udot_m1: Vec<SVector<f64, D>>,
+    rdot_o: Vec<f64>,
+    rdot_m1: Vec<f64>,
+    nstep_dbc: i64,
+    nstep_verlet: i64,
+    ddt_p: f64,
+    ddt_c: f64,
+    visc_dt: f64,
+    dt1: f64,
+    dt2: f64,
+    dt_new: f64,
+    nl: Neighbours,
+    xmin_c: [f64; D],
+    xmax_c: [f64; D],
+    xtrash: f64,
+    lost: usize,
+    interactions: u64,
+    file: PathBuf,
+}
+
+fn vec_of<const D: usize>(t: &Particles, i: usize, which: &str) -> SVector<f64, D> {
+    let mut v = SVector::<f64, D>::zeros();
+    let (a, b, c) = match which {
+        "x" => (&t.x, &t.y, &t.z),
+        _ => (&t.u, &t.v, &t.w),
+    };
+    v[0] = a[i];
+    if D == 3 {
+        v[1] = b[i];
+    }
+    v[D - 1] = c[i];
+    v
+}
+
+impl<const D: usize> Sim<D> {
+    fn new(d: Indat, parts: &Particles, dir: &Path, fixes: &Fixes) -> Result<Self> {
+        let file = dir.join("INDAT");
+        let np = parts.len();
+        if np != d.np as usize {
+            return Err(Error::Inconsistent {
+                location: Location::new(&file, 26),
+                message: format!("INDAT np = {} but the particle file has {np} rows", d.np),
+            });
+        }
+        let nb = d.nb as usize;
+        let h = f64::from(d.h);
+        let rho0 = f64::from(d.rho0);
+        let b = f64::from(d.b);
+        let gamma = f64::from(d.gamma);
+        let eos = match d.i_eos {
+            1 => EosKind::Tait(Tait {
+                b,
+                rho0,
+                gamma: gamma.round() as i32,
+                cs0: (gamma * b / rho0).sqrt(),
+            }),
+            3 => {
+                if !fixes.morris_sound_speed {
+                    return Err(Error::Unsupported {
+                        location: Location::new(&file, 10),
+                        message: "the Morris EoS (i_EoS = 3) in SPHysics never sets its sound \
+                                  speed, so p ≡ 0 and the fluid free-falls; rerun with \
+                                  `--fix morris-sound-speed` to give it c0 = √(γB/ρ0)"
+                            .into(),
+                    });
+                }
+                EosKind::Morris(Morris {
+                    cs0: (gamma * b / rho0).sqrt(),
+                    rho0,
+                })
+            }
+            2 => EosKind::Ideal(IdealGas { gamma }),
+            v => {
+                return Err(Error::parse(
+                    Location::new(&file, 10),
+                    "INDAT record 10 (i_EoS)",
+                    "1 (Tait), 2 (ideal gas) or 3 (Morris)",
+                    v.to_string(),
+                ))
+            }
+        };
+        let integ = match d.i_algorithm {
+            1 => Integrator::PredictorCorrector,
+            2 => Integrator::Verlet,
+            3 => Integrator::Symplectic,
+            4 => {
+                if !fixes.beeman {
+                    return Err(Error::Unsupported {
+                        location: Location::new(&file, 2),
+                        message: "SPHysics' Beeman integrator (i_algorithm = 4) uses \
+                                  uninitialised time steps and never advances time; rerun \
+                                  with `--fix beeman` for the intended scheme"
+                            .into(),
+                    });
+                }
+                Integrator::Beeman
+            }
+            v => {
+                return Err(Error::parse(
+                    Location::new(&file, 2),
+                    "INDAT record 2 (i_algorithm)",
+                    "1, 2, 3 or 4",
+                    v.to_string(),
+                ))
+            }
+        };
+        let filter = match d.i_density_filter {
+            0 => Filter::None,
+            1 => Filter::Shepard,
+            2 => Filter::Mls,
+            v => {
+                return Err(Error::parse(
+                    Location::new(&file, 3),
+                    "INDAT record 3 (i_densityFilter)",
+                    "0, 1 or 2",
+                    v.to_string(),
+                ))
+            }
+        };
+        if d.i_bc != 2 {
+            return Err(Error::Unsupported {
+                location: Location::new(&file, 5),
+                message: "repulsive (Monaghan) boundaries are not implemented in the solver \
+                          yet; dynamic boundaries (iBC = 2) are"
+                    .into(),
+            });
+        }
+        if d.i_riemann_solver != 0 {
+            return Err(Error::Unsupported {
+                location: Location::new(&file, 41),
+                message: "Riemann solvers are not implemented in the solver yet".into(),
+            });
+        }
+        let phys = physics::<D>(&d, &file)?;
+        let n = np;
+        let mut s = State::<D> {
+            nb,
+            nbf: d.nbf as usize,
+            x: (0..n).map(|i| vec_of::<D>(parts, i, "x")).collect(),
+            v: (0..n).map(|i| vec_of::<D>(parts, i, "v")).collect(),
+            rho: parts.rho.clone(),
+            p: vec![0.0; n],
+            c: vec![0.0; n],
+            m: parts.m.clone(),
+            vol: (0..n).map(|i| parts.m[i] / parts.rho[i]).collect(),
+            te: vec![0.0; n],
+            iflag: vec![1; n],
+            acc: vec![SVector::zeros(); n],
+            rdot: vec![0.0; n],
+            tedot: vec![0.0; n],
+            xcor: vec![SVector::zeros(); n],
+            tau: vec![SMatrix::zeros(); n],
+        };
+        eos.apply(&mut s, 0..n);
+        // Container limits from the boundary particles (§2.6).
+        let mut xmin_c = [f64::INFINITY; D];
+        let mut xmax_c = [f64::NEG_INFINITY; D];
+        for a in 0..nb {
+            for k in 0..D {
+                xmin_c[k] = xmin_c[k].min(s.x[a][k]);
+                xmax_c[k] = xmax_c[k].max(s.x[a][k]);
+            }
+        }
+        let periodic = [d.i_periodic_x, d.i_periodic_y, d.i_periodic_z];
+        let spacing = [d.dx, d.dy, d.dz];
+        let vnorm = if d.lattice == 2 { 0.5 } else { 1.0 };
+        let mut per = Periodic::<D>::none();
+        for k in 0..D - 1 {
+            let axis = if D == 3 { k } else { 0 };
+            if periodic[axis] == 1 {
+                xmax_c[k] += vnorm * spacing[axis];
+                per.length[k] = xmax_c[k] - xmin_c[k];
+                per.min[k] = xmin_c[k];
+            }
+        }
+        let mut xmax_all = f64::NEG_INFINITY;
+        for a in 0..n {
+            xmax_all = xmax_all.max(s.x[a][0]);
+        }
+        let dt0 = f64::from(d.dt);
+        Ok(Self {
+            phys,
+            eos,
+            per,
+            h,
+            g: State::<D>::gravity(f64::from(crate::gen::G)),
+            integ,
+            filter,
+            dbc: d.i_bc == 2,
+            x_o: s.x.clone(),
+            v_o: s.v.clone(),
+            rho_o: s.rho.clone(),
+            te_o: s.te.clone(),
+            v_m1: s.v.clone(),
+            rho_m1: s.rho.clone(),
+            te_m1: s.te.clone(),
+            udot_o: vec![SVector::zeros(); n],
+            udot_m1: vec![SVector::zeros(); n],
+            rdot_o: vec![0.0; n],
+            rdot_m1: vec![0.0; n],
+            nstep_dbc: 0,
+            nstep_verlet: 0,
+            ddt_p: dt0,
+            ddt_c: dt0,
+            visc_dt: 0.0,
+            dt1: 0.0,
+            dt2: 0.0,
+            dt_new: dt0,
+            nl: Neighbours::default(),
+            xmin_c,
+            xmax_c,
+            xtrash: 2.0 * (xmax_all + 0.1 * h),
+            lost: 0,
+            interactions: 0,
+            s,
+            d,
+            file,
+        })
+    }
+
+    fn fluid(&self) -> std::ops::Range<usize> {
+        self.s.nb..self.s.len()
+    }
+
+    fn nstart(&self) -> usize {
+        if self.dbc {
+            0
+        } else {
+            self.s.nb
+        }
+    }
+
+    /// `check_limits` (§19): park fluid particles that left the container, wrap periodic ones.
+    fn check_limits(&mut self) -> Result<()> {
+        let mut ncases = 0;
+        for a in self.fluid() {
+            if self.s.iflag[a] != 1 {
+                continue;
+            }
+            let x = self.s.x[a];
+            let vert = D - 1;
+            let mut out = x[vert] < self.xmin_c[vert];
+            let mut wrap = false;
+            for k in 0..vert {
+                if x[k] > self.xmax_c[k] || x[k] < self.xmin_c[k] {
+                    if self.per.length[k] > 0.0 && !out {
+                        wrap = true;
+                    } else {
+                        out = true;
+                    }
+                }
+            }
+            if out {
+                ncases += 1;
+                self.lost += 1;
+                self.s.iflag[a] = 0;
+                let mut p = SVector::<f64, D>::zeros();
+                p[0] = self.xtrash;
+                self.s.x[a] = p;
+                self.s.v[a] = SVector::zeros();
+                self.v_o[a] = SVector::zeros();
+                self.v_m1[a] = SVector::zeros();
+            } else if wrap {
+                for k in 0..vert {
+                    let l = self.per.length[k];
+                    if l > 0.0 {
+                        if self.s.x[a][k] > self.xmax_c[k] {
+                            self.s.x[a][k] -= l;
+                        } else if self.s.x[a][k] < self.xmin_c[k] {
+                            self.s.x[a][k] += l;
+                        }
+                    }
+                }
+            }
+        }
+        if ncases >= 100 {
+            return Err(Error::Unsupported {
+                location: Location::new(&self.file, 0),
+                message: format!(
+                    "{ncases} particles left the domain in one step (SPHysics stops at 100)"
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// FORCES(): limits, neighbour lists, pair pass, `correct`.
+    fn forces(&mut self) -> Result<()> {
+        self.check_limits()?;
+        let nb = self.s.nb;
+        let active: Vec<bool> = self.s.iflag.iter().map(|&f| f == 1).collect();
+        self.nl = neighbours::build(&self.s.x, &active, self.h, &self.per, &|a, b| {
+            a >= nb || b >= nb
+        });
+        self.interactions += self.nl.list.len() as u64;
+        let vd = self.phys.forces(&mut self.s, &self.nl, &self.per);
+        if vd > self.visc_dt {
+            self.visc_dt = vd;
+        }
+        Ok(())
+    }
+
+    fn udot(&self, a: usize) -> SVector<f64, D> {
+        self.s.acc[a] + self.g * f64::from(self.s.iflag[a])
+    }
+
+    fn xdot(&self, a: usize) -> SVector<f64, D> {
+        self.s.v[a] + self.s.xcor[a]
+    }
+
+    /// The variable time step (§14).
+    fn vts(&mut self) -> f64 {
+        let mut fmax = -1.0;
+        let mut ifa = None;
+        let mut cs_max = 0.0f64;
+        for a in self.fluid() {
+            let f = self.s.acc[a].norm();
+            if f >= fmax {
+                fmax = f;
+                ifa = Some(a);
+            }
+            cs_max = cs_max.max(self.s.c[a]);
+        }
+        let f = match ifa {
+            Some(a) => (self.s.acc[a] + self.g).norm(),
+            None => self.g.norm(),
+        };
+        let h = self.h;
+        self.dt1 = (h / f).sqrt();
+        self.dt2 = if cs_max > 0.0 {
+            h / (cs_max + h * self.visc_dt)
+        } else {
+            self.dt1
+        };
+        self.dt_new = f64::from(self.d.cfl_number) * self.dt1.min(self.dt2);
+        self.dt_new
+    }
+
+    fn eos_all(&mut self, range: std::ops::Range<usize>) {
+        for a in range.clone() {
+            self.s.vol[a] = self.s.m[a] / self.s.rho[a];
+        }
+        self.eos.apply(&mut self.s, range);
+    }
+
+    fn dbc_tick(&mut self) -> bool {
+        if !self.dbc {
+            return false;
+        }
+        self.nstep_dbc += 1;
+        let n = i64::from(self.d.ndt_dbc_perform.max(1));
+        if self.nstep_dbc % n == 0 {
+            self.nstep_dbc = 0;
+            true
+        } else {
+            false
+        }
+    }
+
+    fn save(&mut self) {
+        for a in self.nstart()..self.s.len() {
+            self.x_o[a] = self.s.x[a];
+            self.v_o[a] = self.s.v[a];
+            self.rho_o[a] = self.s.rho[a];
+            self.te_o[a] = self.s.te[a];
+        }
+    }
+
+    /// One step; returns the dt for the next step (f64) and whether dt changed now.
+    fn step(&mut self, dt: f64) -> Result<f64> {
+        let rho0 = f64::from(self.d.rho0);
+        let ivar = self.d.ivar_dt == 1;
+        let nb = self.s.nb;
+        let n = self.s.len();
+        let mut next_dt = dt;
+        match self.integ {
+            Integrator::PredictorCorrector | Integrator::Symplectic => {
+                let dt2 = 0.5 * dt;
+                let symplectic = self.integ == Integrator::Symplectic;
+                self.forces()?;
+                if ivar {
+                    self.ddt_p = self.vts();
+                }
+                self.save();
+                for a in nb..n {
+                    self.s.rho[a] = self.rho_o[a] + dt2 * self.s.rdot[a];
+                    self.s.te[a] = self.te_o[a] + dt2 * self.s.tedot[a];
+                }
+                self.eos_all(nb..n);
+                let idbc = self.dbc_tick();
+                if idbc {
+                    for a in 0..nb {
+                        self.s.rho[a] = (self.rho_o[a] + dt2 * self.s.rdot[a]).max(rho0);
+                        self.s.te[a] = self.te_o[a] + dt2 * self.s.tedot[a];
+                    }
+                    self.eos_all(0..nb);
+                }
+                for a in nb..n {
+                    let xd = self.xdot(a);
+                    let ud = self.udot(a);
+                    self.s.x[a] = self.x_o[a] + dt2 * xd;
+                    self.s.v[a] = self.v_o[a] + dt2 * ud;
+                }
+                self.forces()?;
+                if symplectic {
+                    for a in nb..n {
+                        let eps = -self.s.rdot[a] / self.s.rho[a];
+                        self.s.rho[a] = self.rho_o[a] * (2.0 - eps * dt) / (2.0 + eps * dt);
+                        self.s.te[a] += dt2 * self.s.tedot[a];
+                    }
+                    self.eos_all(nb..n);
+                    if idbc {
+                        for a in 0..nb {
+                            let eps = -self.s.rdot[a] / self.s.rho[a];
+                            self.s.rho[a] =
+                                (self.rho_o[a] * (2.0 - eps * dt) / (2.0 + eps * dt)).max(rho0);
+                            self.s.te[a] += dt2 * self.s.tedot[a];
+                        }
+                        self.eos_all(0..nb);
+                    }
+                    for a in nb..n {
+                        let ud = self.udot(a);
+                        let v_new = self.v_o[a] + dt * ud;
+                        self.s.x[a] = self.x_o[a] + dt2 * (self.v_o[a] + v_new);
+                        self.s.v[a] = v_new;
+                    }
+                    if ivar {
+                        self.ddt_c = self.vts();
+                        next_dt = self.ddt_p.min(self.ddt_c);
+                    }
+                } else {
+                    if ivar {
+                        self.ddt_c = self.vts();
+                        next_dt = self.ddt_p.min(self.ddt_c);
+                    }
+                    for a in nb..n {
+                        self.s.rho[a] = self.rho_o[a] + dt2 * self.s.rdot[a];
+                        self.s.te[a] = self.te_o[a] + dt2 * self.s.tedot[a];
+                    }
+                    if idbc {
+                        for a in 0..nb {
+                            self.s.rho[a] = (self.rho_o[a] + dt2 * self.s.rdot[a]).max(rho0);
+                            self.s.te[a] = self.te_o[a] + dt2 * self.s.tedot[a];
+                        }
+                    }
+                    for a in nb..n {
+                        let xd = self.xdot(a);
+                        let ud = self.udot(a);
+                        self.s.x[a] = self.x_o[a] + dt2 * xd;
+                        self.s.v[a] = self.v_o[a] + dt2 * ud;
+                    }
+                    for a in nb..n {
+                        self.s.rho[a] = 2.0 * self.s.rho[a] - self.rho_o[a];
+                        self.s.te[a] = 2.0 * self.s.te[a] - self.te_o[a];
+                    }
+                    self.eos_all(nb..n);
+                    if idbc {
+                        for a in 0..nb {
+                            self.s.rho[a] = (2.0 * self.s.rho[a] - self.rho_o[a]).max(rho0);
+                            self.s.te[a] = 2.0 * self.s.te[a] - self.te_o[a];
+                        }
+                        self.eos_all(0..nb);
+                    }
+                    for a in nb..n {
+                        self.s.x[a] = 2.0 * self.s.x[a] - self.x_o[a];
+                        self.s.v[a] = 2.0 * self.s.v[a] - self.v_o[a];
+                    }
+                }
+            }
+            Integrator::Verlet => {
+                self.forces()?;
+                let dt = if ivar { self.vts() } else { dt };
+                next_dt = dt;
+                for a in self.nstart()..n {
+                    self.v_m1[a] = self.v_o[a];
+                    self.x_o[a] = self.s.x[a];
+                    self.v_o[a] = self.s.v[a];
+                    self.rho_m1[a] = self.rho_o[a];
+                    self.rho_o[a] = self.s.rho[a];
+                    self.te_m1[a] = self.te_o[a];
+                    self.te_o[a] = self.s.te[a];
+                }
+                self.nstep_verlet += 1;
+                let every = i64::from(self.d.ndt_verlet_perform.max(1));
+                let euler = self.nstep_verlet % every == 0;
+                if euler {
+                    self.nstep_verlet = 0;
+                }
+                for a in nb..n {
+                    let xd = self.xdot(a);
+                    let ud = self.udot(a);
+                    self.s.x[a] = self.x_o[a] + xd * dt + 0.5 * ud * dt * dt;
+                    self.s.v[a] = if euler {
+                        self.v_o[a] + dt * ud
+                    } else {
+                        self.v_m1[a] + 2.0 * dt * ud
+                    };
+                }
+                for a in self.nstart()..n {
+                    let (r, t) = if euler {
+                        (
+                            self.rho_o[a] + dt * self.s.rdot[a],
+                            self.te_o[a] + dt * self.s.tedot[a],
+                        )
+                    } else {
+                        (
+                            self.rho_m1[a] + 2.0 * dt * self.s.rdot[a],
+                            self.te_m1[a] + 2.0 * dt * self.s.tedot[a],
+                        )
+                    };
+                    self.s.rho[a] = r;
+                    self.s.te[a] = t;
+                }
+                let ns = self.nstart();
+                self.eos_all(ns..n);
+            }
+            Integrator::Beeman => {
+                let dt = self.ddt_p.min(self.ddt_c);
+                next_dt = dt;
+                let dt2 = 0.5 * dt;
+                let dt_sq = dt * dt;
+                for a in self.nstart()..n {
+                    self.udot_m1[a] = self.udot_o[a];
+                    self.rdot_m1[a] = self.rdot_o[a];
+                }
+                self.save();
+                self.forces()?;
+                if ivar {
+                    self.ddt_p = self.vts();
+                }
+                for a in nb..n {
+                    let xd = self.xdot(a);
+                    let ud = self.udot(a);
+                    self.s.x[a] = self.x_o[a] + xd * dt + (2.0 / 3.0) * ud * dt_sq
+                        - (1.0 / 6.0) * self.udot_m1[a] * dt_sq;
+                    self.s.v[a] = self.v_o[a] + 1.5 * ud * dt - 0.5 * self.udot_m1[a] * dt;
+                    self.udot_o[a] = ud;
+                    self.s.rho[a] =
+                        self.rho_o[a] + 1.5 * self.s.rdot[a] * dt - 0.5 * self.rdot_m1[a] * dt;
+                    self.rdot_o[a] = self.s.rdot[a];
+                    self.s.te[a] = self.te_o[a] + dt2 * self.s.tedot[a];
+                }
+                self.eos_all(nb..n);
+                let idbc = self.dbc_tick();
+                if idbc {
+                    for a in 0..nb {
+                        self.s.rho[a] = (self.rho_o[a] + 1.5 * self.s.rdot[a] * dt
+                            - 0.5 * self.rdot_m1[a] * dt)
+                            .max(rho0);
+                        self.rdot_o[a] = self.s.rdot[a];
+                    }
+                    self.eos_all(0..nb);
+                }
+                self.forces()?;
+                if ivar {
+                    self.ddt_c = self.vts();
+                }
+                for a in nb..n {
+                    let xd = self.xdot(a);
+                    let ud = self.udot(a);
+                    self.s.x[a] =
+                        self.x_o[a] + dt * xd + ud * dt_sq / 6.0 + self.udot_o[a] * dt_sq / 3.0;
+                    self.s.v[a] = self.v_o[a]
+                        + (5.0 * ud + 8.0 * self.udot_o[a] - self.udot_m1[a]) * dt / 12.0;
+                    self.s.rho[a] = self.rho_o[a]
+                        + (5.0 * self.s.rdot[a] + 8.0 * self.rdot_o[a] - self.rdot_m1[a]) * dt
+                            / 12.0;
+                    self.s.te[a] = self.te_o[a] + dt * self.s.tedot[a];
+                }
+                self.eos_all(nb..n);
+                if idbc {
+                    for a in 0..nb {
+                        self.s.rho[a] = (self.rho_o[a]
+                            + (5.0 * self.s.rdot[a] + 8.0 * self.rdot_o[a] - self.rdot_m1[a]) * dt
+                                / 12.0)
+                            .max(rho0);
+                    }
+                    self.eos_all(0..nb);
+                }
+                if ivar {
+                    next_dt = self.ddt_p.min(self.ddt_c);
+                }
+            }
+        }
+        Ok(next_dt)
+    }
+
+    fn density_filter(&mut self) {
+        match self.filter {
+            Filter::None => {}
+            Filter::Shepard => {
+                self.phys.shepard(&mut self.s, &self.nl, &self.per);
+                let r = self.fluid();
+                self.eos.apply(&mut self.s, r);
+            }
+            Filter::Mls => {
+                self.phys.mls(&mut self.s, &self.nl, &self.per);
+                let r = self.fluid();
+                self.eos.apply(&mut self.s, r);
+            }
+        }
+    }
+
+    fn particles(&self) -> Particles {
+        let dim = if D == 3 { Dim::Three } else { Dim::Two };
+        let mut t = Particles::new(dim);
+        for a in 0..self.s.len() {
+            let x = self.s.x[a];
+            let v = self.s.v[a];
+            t.x.push(x[0]);
+            t.z.push(x[D - 1]);
+            t.u.push(v[0]);
+            t.w.push(v[D - 1]);
+            if D == 3 {
+                t.y.push(x[1]);
+                t.v.push(v[1]);
+            }
+            t.rho.push(self.s.rho[a]);
+            t.p.push(self.s.p[a]);
+            t.m.push(self.s.m[a]);
+        }
+        t
+    }
+
+    fn energy_row(&self, time: f64) -> [f64; 7] {
+        let g = f64::from(crate::gen::G);
+        let sum = |r: std::ops::Range<usize>| {
+            let (mut ek, mut ep, mut te) = (0.0, 0.0, 0.0);
+            for a in r {
+                let m = self.s.m[a];
+                ek += 0.5 * m * self.s.v[a].norm_squared();
+                ep += g * m * self.s.x[a][D - 1];
+                te += m * self.s.te[a];
+            }
+            (ek, ep, te)
+        };
+        let f = sum(self.fluid());
+        let b = sum(self.nstart()..self.s.nb);
+        [time, f.0, f.1, f.2, b.0, b.1, b.2]
+    }
+}
+
+struct Outputs {
+    dir: PathBuf,
+    enabled: bool,
+    dt: std::fs::File,
+    energy: std::fs::File,
+}
+
+impl Outputs {
+    fn open(dir: &Path, enabled: bool, append_dt: bool) -> Result<Self> {
+        let path_dt = dir.join("DT");
+        let path_e = dir.join("ENERGY");
+        let (dt, energy) = if enabled {
+            let dt = std::fs::OpenOptions::new()
+                .create(true)
+                .append(append_dt)
+                .write(true)
+                .truncate(!append_dt)
+                .open(&path_dt)
+                .map_err(|e| Error::io(&path_dt, e))?;
+            let e = std::fs::File::create(&path_e).map_err(|e| Error::io(&path_e, e))?;
+            (dt, e)
+        } else {
+            let null = || std::fs::OpenOptions::new().write(true).open("/dev/null");
+            (
+                null().map_err(|e| Error::io("/dev/null", e))?,
+                null().map_err(|e| Error::io("/dev/null", e))?,
+            )
+        };
+        let mut o = Self {
+            dir: dir.to_path_buf(),
+            enabled,
+            dt,
+            energy,
+        };
+        if enabled && !append_dt {
+            o.write_dt_text(&format!("{HEADER}\n"))?;
+        }
+        Ok(o)
+    }
+
+    fn write_dt_text(&mut self, s: &str) -> Result<()> {
+        let p = self.dir.join("DT");
+        self.dt
+            .write_all(s.as_bytes())
+            .map_err(|e| Error::io(&p, e))
+    }
+
+    fn dt_row(&mut self, time: f32, dt1: f64, dt2: f64, dt_new: f64) -> Result<()> {
+        if !self.enabled {
+            return Ok(());
+        }
+        let row = DtRow {
+            time,
+            dt1: dt1 as f32,
+            dt2: dt2 as f32,
+            dt_new: dt_new as f32,
+        };
+        let text = Dt::row_text(&row, crate::fortran::ld_write::Dialect::Modern);
+        self.write_dt_text(&text)
+    }
+
+    fn energy_row(&mut self, row: &[f64; 7]) -> Result<()> {
+        if !self.enabled {
+            return Ok(());
+        }
+        let p = self.dir.join("ENERGY");
+        self.energy
+            .write_all(Energy::row_text(row).as_bytes())
+            .map_err(|e| Error::io(&p, e))
+    }
+
+    fn particles(&self, name: &str, t: &Particles) -> Result<()> {
+        if !self.enabled {
+            return Ok(());
+        }
+        t.write(&self.dir.join(name))
+    }
+
+    fn restart(&self, r: &Restart) -> Result<()> {
+        if !self.enabled {
+            return Ok(());
+        }
+        r.write(&self.dir.join("RESTART"))
+    }
+
+    fn floating_restart(&self) -> Result<()> {
+        if !self.enabled {
+            return Ok(());
+        }
+        let p = self.dir.join("Floating_Bodies.RESTART");
+        std::fs::write(&p, "           0\n           0\n").map_err(|e| Error::io(&p, e))
+    }
+}
+
+/// Runs the case in `opts.dir` as SPHYSICS_2D/3D does.
+pub fn run(opts: &RunOptions) -> Result<RunSummary> {
+    let d = Indat::read(&opts.dir.join("INDAT"))?;
+    match d.dim() {
+        Dim::Two => run_dim::<2>(d, opts),
+        Dim::Three => run_dim::<3>(d, opts),
+    }
+}
+
+fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary> {
+    let dir = &opts.dir;
+    if let Some(t) = opts.tmax {
+        d.tmax = t as f32;
+    }
+    // Restart (FORMATS.md §7).
+    let mut itime: u64 = 0;
+    let mut time: f32 = 0.0;
+    let mut time64: f64 = 0.0;
+    let mut ngrab: i64 = 0;
+    let mut dt: f32 = d.dt;
+    let mut from_part = None;
+    if d.i_restart_run >= 1 {
+        let r = Restart::read(&dir.join("RESTART"))?;
+        if r.itime > 0 {
+            itime = r.itime as u64;
+            time = r.time as f32;
+            time64 = r.time;
+            ngrab = r.ngrab;
+            dt = r.dt as f32;
+            from_part = Some(format!("PART_{:04}", r.ngrab));
+        }
+    }
+    let initial = match &from_part {
+        Some(name) => dir.join(name),
+        None => dir.join("IPART"),
+    };
+    let dim = if D == 3 { Dim::Three } else { Dim::Two };
+    let parts = Particles::read(&initial, Some(dim))?;
+    let mut sim = Sim::<D>::new(d.clone(), &parts, dir, &opts.fixes)?;
+    if opts.fixes.beeman {
+        sim.ddt_p = f64::from(dt);
+        sim.ddt_c = f64::from(dt);
+    }
+    let append_dt = from_part.is_some() && matches!(d.i_restart_run, 1 | 3);
+    let mut out = Outputs::open(dir, !opts.no_output, append_dt)?;
+    let t_of = |t32: f32, t64: f64| {
+        if opts.fixes.time_f64 {
+            t64
+        } else {
+            f64::from(t32)
+        }
+    };
+    out.energy_row(&sim.energy_row(t_of(time, time64)))?;
+    let (tmax, outv, trec_ini) = (d.tmax, d.out, d.trec_ini);
+    let mut grab_e: f32 = 0.0;
+    let mut tdetail: f32 = 0.0;
+    let mut ngrab_det = 0;
+    let start = std::time::Instant::now();
+    let mut steps = 0u64;
+    let np = sim.s.len();
+    loop {
+        let now = if opts.fixes.time_f64 {
+            time64 as f32
+        } else {
+            time
+        };
+        if now >= tmax {
+            break;
+        }
+        if opts.max_steps.is_some_and(|m| steps >= m) {
+            break;
+        }
+        sim.visc_dt = 0.0;
+        let ipoute = (now - trec_ini) - outv * ngrab as f32 >= outv;
+        let next = sim.step(f64::from(dt))?;
+        steps += 1;
+        itime += 1;
+        dt = next as f32;
+        time += dt;
+        time64 += f64::from(dt);
+        let tnow = if opts.fixes.time_f64 {
+            time64 as f32
+        } else {
+            time
+        };
+        if ipoute {
+            ngrab += 1;
+            let name = format!("PART_{ngrab:04}");
+            out.particles(&name, &sim.particles())?;
+            out.dt_row(tnow, sim.dt1, sim.dt2, sim.dt_new)?;
+            out.floating_restart()?;
+            out.restart(&Restart {
+                itime: itime as i64,
+                time: f64::from(tnow),
+                ngrab,
+                dt: f64::from(dt),
+            })?;
+            if opts.verbose {
+                println!(" {name:<40}");
+                println!(" In poute, itime = {itime}");
+                println!(" time, dt {tnow} {dt} ok");
+            }
+        }
+        if sim.filter != Filter::None
+            && d.ndt_filter_perform > 0
+            && itime % d.ndt_filter_perform as u64 == 0
+        {
+            sim.density_filter();
+        }
+        if grab_e > outv || tnow == trec_ini {
+            out.energy_row(&sim.energy_row(t_of(tnow, time64)))?;
+            grab_e = 0.0;
+        } else {
+            grab_e += dt;
+        }
+        tdetail += dt;
+        if d.t_sta_det <= tnow && tnow <= d.t_end_det && tdetail >= d.dtrec_det {
+            tdetail = 0.0;
+            ngrab_det += 1;
+            out.particles(&format!("DETPART_{ngrab_det:04}"), &sim.particles())?;
+            out.dt_row(tnow, sim.dt1, sim.dt2, sim.dt_new)?;
+        }
+    }
+    let finished = opts.max_steps.is_none_or(|m| steps < m);
+    if finished {
+        out.particles("EPART", &sim.particles())?;
+        let tnow = if opts.fixes.time_f64 {
+            time64 as f32
+        } else {
+            time
+        };
+        out.dt_row(tnow, sim.dt1, sim.dt2, sim.dt_new)?;
+        out.floating_restart()?;
+    }
+    Ok(RunSummary {
+        np,
+        steps,
+        time: if opts.fixes.time_f64 {
+            time64
+        } else {
+            f64::from(time)
+        },
+        lost: sim.lost,
+        wall_s: start.elapsed().as_secs_f64(),
+        mean_neighbours: sim.nl.mean(),
+        interactions: sim.interactions,
+    })
+}
