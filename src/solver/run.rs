@@ -23,8 +23,9 @@ use std::path::{Path, PathBuf};
 pub struct Fixes {
     /// Accumulate `time` in f64 instead of REAL(4) (§25 item 2).
     pub time_f64: bool,
-    /// Beeman: keep dt_p/dt_c as state initialised to the INDAT dt (item 4); without it the
-    /// original never advances time and the run is refused.
+    /// Beeman: keep dt_p/dt_c as state between steps, starting at 0 as the original does when
+    /// built with `-fno-automatic` (item 4); without it the original never advances time and
+    /// the run is refused.
     pub beeman: bool,
     /// Morris EoS: give it the sound speed √(γB/ρ0) (item 3); without it p ≡ 0 and the run is
     /// refused.
@@ -709,7 +710,8 @@ impl<const D: usize> Sim<D> {
                     self.s.rho[a] = self.rho_o[a]
                         + (5.0 * self.s.rdot[a] + 8.0 * self.rdot_o[a] - self.rdot_m1[a]) * dt
                             / 12.0;
-                    self.s.te[a] = self.te_o[a] + dt * self.s.tedot[a];
+                    // SPHysics advances TE by dt/2 from the same base twice (§25 item 4).
+                    self.s.te[a] = self.te_o[a] + dt2 * self.s.tedot[a];
                 }
                 self.eos_all(nb..n);
                 if idbc {
@@ -721,9 +723,7 @@ impl<const D: usize> Sim<D> {
                     }
                     self.eos_all(0..nb);
                 }
-                if ivar {
-                    next_dt = self.ddt_p.min(self.ddt_c);
-                }
+                // The main loop advances time by this step's dt (set at its start).
             }
         }
         Ok(next_dt)
@@ -918,8 +918,11 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
     let parts = Particles::read(&initial, Some(dim))?;
     let mut sim = Sim::<D>::new(d.clone(), &parts, dir, &opts.fixes)?;
     if opts.fixes.beeman {
-        sim.ddt_p = f64::from(dt);
-        sim.ddt_c = f64::from(dt);
+        // As the original does when its lost locals are made static (-fno-automatic, the
+        // fixture's extra_fnoauto run): they start at 0, so the first step has dt = 0 and
+        // every later step uses the previous step's variable dt.
+        sim.ddt_p = 0.0;
+        sim.ddt_c = 0.0;
     }
     let append_dt = from_part.is_some() && matches!(d.i_restart_run, 1 | 3);
     let mut out = Outputs::open(dir, !opts.no_output, append_dt)?;
