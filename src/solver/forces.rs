@@ -110,8 +110,8 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
                 let d = per.delta(&st.x[a], &st.x[b]);
                 let r2 = d.norm_squared();
                 let dist = r2.sqrt();
-                let w = k.w(dist);
-                let g = C::grad(la, k.f(dist) * d);
+                let (w, fr) = k.wf(dist);
+                let g = C::grad(la, fr * d);
                 let dv = st.v[a] - st.v[b];
                 let dot = d.dot(&dv);
                 let vd = dot / (r2 + eta2);
@@ -142,7 +142,7 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
                 r.tedot += m_b * (0.5 * p_v * gdv + term2);
                 r.rdot += m_b * gdv;
                 let rho_bar = 0.5 * (st.rho[a] + st.rho[b]);
-                r.ux -= m_b * w * dv / rho_bar;
+                r.ux -= (m_b * w / rho_bar) * dv;
                 if C::CODE == 1 && b >= nb {
                     r.shepard += w * st.vol[b];
                 }

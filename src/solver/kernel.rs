@@ -14,6 +14,11 @@ pub trait Kernel: Copy + Send + Sync + 'static {
     fn w(&self, r: f64) -> f64;
     /// F(r) = (dW/dr)/r, for 0 < r < 2h.
     fn f(&self, r: f64) -> f64;
+    /// W(r) and F(r) together (shares the work of both).
+    #[inline(always)]
+    fn wf(&self, r: f64) -> (f64, f64) {
+        (self.w(r), self.f(r))
+    }
     /// W(0). SPHysics: `adh`.
     fn w0(&self) -> f64;
     /// W(Δp) when the tensile correction is on for this kernel. SPHysics: `index_tensile`.
@@ -157,6 +162,7 @@ impl Kernel for CubicSpline {
 #[derive(Debug, Clone, Copy)]
 pub struct Wendland {
     h: f64,
+    inv_h: f64,
     awen: f64,
     bwen: f64,
 }
@@ -171,7 +177,19 @@ impl Kernel for Wendland {
         } else {
             (0.557 / (h * h), -2.7852 / h.powi(3))
         };
-        Self { h, awen, bwen }
+        Self {
+            h,
+            inv_h: 1.0 / h,
+            awen,
+            bwen,
+        }
+    }
+    #[inline(always)]
+    fn wf(&self, r: f64) -> (f64, f64) {
+        let q = r * self.inv_h;
+        let t = 1.0 - 0.5 * q;
+        let t3 = t * t * t;
+        (self.awen * t3 * t * (2.0 * q + 1.0), self.bwen * t3 * self.inv_h)
     }
     #[inline(always)]
     fn w(&self, r: f64) -> f64 {

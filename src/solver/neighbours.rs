@@ -65,13 +65,13 @@ impl Neighbours {
 }
 
 /// Builds the lists of every particle with `active[a]`, holding the active particles b ≠ a
-/// with 1e-18 < r² < (2h)²; `want(a, b)` filters pairs (e.g. no boundary-boundary pairs).
+/// with 1e-18 < r² < (2h)², except pairs of two boundary particles (indices below `nb`).
 pub fn build<const D: usize>(
     x: &[SVector<f64, D>],
     active: &[bool],
     h: f64,
     per: &Periodic<D>,
-    want: &(dyn Fn(usize, usize) -> bool + Sync),
+    nb: usize,
 ) -> Neighbours {
     let n = x.len();
     let cell = 2.0 * h;
@@ -110,17 +110,12 @@ pub fn build<const D: usize>(
         l
     };
     let total: usize = ncell.iter().product();
+    // Counting sort of the active particles by cell (ascending index within a cell).
     let mut count = vec![0usize; total + 1];
     let cells: Vec<usize> = x
         .iter()
         .enumerate()
-        .map(|(i, p)| {
-            if active[i] {
-                linear(&index(p))
-            } else {
-                usize::MAX
-            }
-        })
+        .map(|(i, p)| if active[i] { linear(&index(p)) } else { usize::MAX })
         .collect();
     for &c in &cells {
         if c != usize::MAX {
@@ -138,17 +133,17 @@ pub fn build<const D: usize>(
             fill[c] += 1;
         }
     }
-    let h2 = 4.0 * h * h;
-    let per_particle: Vec<Vec<u32>> = (0..n)
-        .into_par_iter()
-        .map(|a| {
-            let mut out = Vec::new();
-            if !active[a] {
-                return out;
+    // The (up to 3^D, distinct, ascending) cells around each cell, computed once.
+    let stencil = 3usize.pow(D as u32);
+    let around: Vec<Vec<usize>> = (0..total)
+        .map(|l| {
+            let mut c0 = [0usize; D];
+            let mut t = l;
+            for k in 0..D {
+                c0[k] = t % ncell[k];
+                t /= ncell[k];
             }
-            let ca = index(&x[a]);
-            let stencil = 3usize.pow(D as u32);
-            let mut seen_cells: Vec<usize> = Vec::with_capacity(stencil);
+            let mut out = Vec::with_capacity(stencil);
             for s in 0..stencil {
                 let mut c = [0usize; D];
                 let mut t = s;
@@ -156,7 +151,7 @@ pub fn build<const D: usize>(
                 for k in 0..D {
                     let off = (t % 3) as i64 - 1;
                     t /= 3;
-                    let mut v = ca[k] as i64 + off;
+                    let mut v = c0[k] as i64 + off;
                     if per.length[k] > 0.0 {
                         v = v.rem_euclid(ncell[k] as i64);
                     } else if v < 0 || v >= ncell[k] as i64 {
@@ -165,37 +160,61 @@ pub fn build<const D: usize>(
                     }
                     c[k] = v as usize;
                 }
-                if !ok {
-                    continue;
-                }
-                let l = linear(&c);
-                if seen_cells.contains(&l) {
-                    continue;
-                }
-                seen_cells.push(l);
-            }
-            seen_cells.sort_unstable();
-            for l in seen_cells {
-                for &b in &sorted[count[l]..count[l + 1]] {
-                    let b = b as usize;
-                    if b == a || !want(a, b) {
-                        continue;
-                    }
-                    let r2 = per.delta(&x[a], &x[b]).norm_squared();
-                    if r2 > 1e-18 && r2 < h2 {
-                        out.push(b as u32);
-                    }
+                if ok {
+                    out.push(linear(&c));
                 }
             }
+            out.sort_unstable();
+            out.dedup();
             out
+        })
+        .collect();
+    let h2 = 4.0 * h * h;
+    let periodic = per.length.iter().any(|&l| l > 0.0);
+    const CHUNK: usize = 512;
+    let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..n.div_ceil(CHUNK))
+        .into_par_iter()
+        .map(|ch| {
+            let a0 = ch * CHUNK;
+            let a1 = (a0 + CHUNK).min(n);
+            let mut list = Vec::with_capacity((a1 - a0) * 48);
+            let mut lens = Vec::with_capacity(a1 - a0);
+            for a in a0..a1 {
+                let before = list.len();
+                if active[a] {
+                    let xa = x[a];
+                    for &l in &around[cells[a]] {
+                        for &b in &sorted[count[l]..count[l + 1]] {
+                            let bu = b as usize;
+                            if bu == a || (a < nb && bu < nb) {
+                                continue;
+                            }
+                            let d = if periodic {
+                                per.delta(&xa, &x[bu])
+                            } else {
+                                xa - x[bu]
+                            };
+                            let r2 = d.norm_squared();
+                            if r2 > 1e-18 && r2 < h2 {
+                                list.push(b);
+                            }
+                        }
+                    }
+                }
+                lens.push((list.len() - before) as u32);
+            }
+            (list, lens)
         })
         .collect();
     let mut start = Vec::with_capacity(n + 1);
     start.push(0);
-    let mut list = Vec::with_capacity(per_particle.iter().map(Vec::len).sum());
-    for v in per_particle {
-        list.extend_from_slice(&v);
-        start.push(list.len());
+    let mut list = Vec::with_capacity(chunks.iter().map(|c| c.0.len()).sum());
+    for (l, lens) in chunks {
+        for len in lens {
+            let last = *start.last().expect("non-empty");
+            start.push(last + len as usize);
+        }
+        list.extend_from_slice(&l);
     }
     Neighbours { start, list }
 }

@@ -434,9 +434,7 @@ impl<const D: usize> Sim<D> {
         self.check_limits()?;
         let nb = self.s.nb;
         let active: Vec<bool> = self.s.iflag.iter().map(|&f| f == 1).collect();
-        self.nl = neighbours::build(&self.s.x, &active, self.h, &self.per, &|a, b| {
-            a >= nb || b >= nb
-        });
+        self.nl = neighbours::build(&self.s.x, &active, self.h, &self.per, nb);
         self.interactions += self.nl.list.len() as u64;
         let vd = self.phys.forces(&mut self.s, &self.nl, &self.per);
         if vd > self.visc_dt {

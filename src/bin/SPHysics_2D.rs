@@ -1,0 +1,7 @@
+//! Legacy entry point: `SPHysics_2D` runs the case in the current folder (INDAT, IPART, ...)
+//! like the Fortran program.
+#![allow(non_snake_case)]
+
+fn main() {
+    std::process::exit(sphysics::cli::main_with(["SPHysics_2D", "run", "."]));
+}
