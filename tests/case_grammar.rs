@@ -65,9 +65,16 @@ fn parse_fixture(path: &Path, dim: Dim) -> Case {
     let path = if text.contains("FocusWavePaddle.dat") && !dir.join("FocusWavePaddle.dat").exists()
     {
         let name = path.file_name().unwrap();
+        // A folder per call: tests run in parallel and must not rewrite each other's copy.
+        static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let k = CALLS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
         let scratch = Path::new(env!("CARGO_TARGET_TMPDIR"))
             .join("case_grammar")
-            .join(name);
+            .join(format!(
+                "{}_{}_{k}",
+                name.to_string_lossy(),
+                std::process::id()
+            ));
         std::fs::create_dir_all(&scratch).unwrap();
         std::fs::copy(paddle_2d(), scratch.join("FocusWavePaddle.dat")).unwrap();
         std::fs::copy(path, scratch.join(name)).unwrap();

@@ -47,7 +47,12 @@ fn compare(case_file: &Path, reference: &Path, tag: &str, fixes: Fixes) -> Vec<S
     }
     for (k, (a, b)) in ours.rows.iter().zip(&theirs.rows).enumerate() {
         if (f64::from(a.time) - f64::from(b.time)).abs() > 1e-6 {
-            bad.push(format!("{tag}: DT row {} time {} vs {}", k + 1, a.time, b.time));
+            bad.push(format!(
+                "{tag}: DT row {} time {} vs {}",
+                k + 1,
+                a.time,
+                b.time
+            ));
         }
     }
     let mut frames = 0;
@@ -76,7 +81,10 @@ fn compare(case_file: &Path, reference: &Path, tag: &str, fixes: Fixes) -> Vec<S
         }
     }
     if frames == 0 {
-        bad.push(format!("{tag}: no reference frames in {}", reference.display()));
+        bad.push(format!(
+            "{tag}: no reference frames in {}",
+            reference.display()
+        ));
     }
     let _ = std::fs::remove_dir_all(&dir);
     bad
@@ -113,7 +121,9 @@ fn case1_early_matches_the_fortran() {
 fn option_matrix_matches_the_fortran_step_by_step() {
     let mut bad = Vec::new();
     let mut runs = 0;
-    for id in ["BASE", "K1", "K3", "A2", "A3", "F0", "F1", "C2", "V3", "D1", "P1"] {
+    for id in [
+        "BASE", "K1", "K3", "A2", "A3", "F0", "F1", "C2", "V3", "D1", "P1",
+    ] {
         let (n, b) = variant_runs(id, Fixes::default());
         assert!(n >= 2, "{id}: only {n} runs found");
         runs += n;
@@ -178,6 +188,9 @@ fn morris_is_refused_in_compat_mode_and_gets_a_sound_speed_with_the_fix() {
     let wmin = t.w[nb..].iter().fold(0.0f64, |m, w| m.min(*w));
     // Free fall for 2.2 ms gives w = −0.0216 m/s everywhere; with pressure the bulk is held.
     let held = t.w[nb..].iter().filter(|w| w.abs() < 0.01).count();
-    assert!(held > t.w.len() / 2, "only {held} particles held (min w {wmin})");
+    assert!(
+        held > t.w.len() / 2,
+        "only {held} particles held (min w {wmin})"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

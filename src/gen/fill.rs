@@ -110,20 +110,30 @@ pub(crate) fn fill_part(
                 if excl.excludes(c, x1, y1, z1) {
                     continue;
                 }
-                let hk2 = (x1 - n_ini as f64 * dx) * tb;
-                let y_ok = !three || (y1 > 0.999 * r.min[1] && y1 < 0.999 * r.max[1] + 0.5 * dy);
-                if z1 > 1.001 * hk2 + 0.25 * dz
-                    && z1 < 1.001 * zmax
-                    && x1 > 0.999 * r.min[0]
-                    && x1 < 0.999 * xmax_in + 0.5 * dx
-                    && y_ok
-                {
+                // The SC point's tests (ALGORITHMS.md §24.4): above the bed by a quarter
+                // spacing, under ZMax, inside the region's x (and y) limits.
+                let sc_ok = |x: f64, y: f64, z: f64| {
+                    let hk2 = (x - n_ini as f64 * dx) * tb;
+                    let y_ok = !three || (y > 0.999 * r.min[1] && y < 0.999 * r.max[1] + 0.5 * dy);
+                    z > 1.001 * hk2 + 0.25 * dz
+                        && z < 1.001 * zmax
+                        && x > 0.999 * r.min[0]
+                        && x < 0.999 * xmax_in + 0.5 * dx
+                        && y_ok
+                };
+                if sc_ok(x1, y1, z1) {
                     add(b, c, [x1, y1, z1], zmax);
                 }
                 if c.lattice == 2 {
                     let (x2, y2, z2) = (x1 + 0.5 * dx, y1 + 0.5 * dy, z1 + 0.5 * dz);
-                    let y2_ok = !three || y2 <= 1.001 * ymax;
-                    if x2 <= 1.001 * xmax && z2 <= 1.001 * zmax && y2_ok {
+                    // DBC: only the upper limits (so BCC points can land in a sloping bed, as
+                    // in the original); repulsive: the SC tests.
+                    let ok = if c.bc == 2 {
+                        x2 <= 1.001 * xmax && z2 <= 1.001 * zmax && (!three || y2 <= 1.001 * ymax)
+                    } else {
+                        sc_ok(x2, y2, z2)
+                    };
+                    if ok {
                         add(b, c, [x2, if three { y2 } else { 0.0 }, z2], zmax);
                     }
                 }

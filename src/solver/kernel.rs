@@ -189,7 +189,10 @@ impl Kernel for Wendland {
         let q = r * self.inv_h;
         let t = 1.0 - 0.5 * q;
         let t3 = t * t * t;
-        (self.awen * t3 * t * (2.0 * q + 1.0), self.bwen * t3 * self.inv_h)
+        (
+            self.awen * t3 * t * (2.0 * q + 1.0),
+            self.bwen * t3 * self.inv_h,
+        )
     }
     #[inline(always)]
     fn w(&self, r: f64) -> f64 {

@@ -115,7 +115,13 @@ pub fn build<const D: usize>(
     let cells: Vec<usize> = x
         .iter()
         .enumerate()
-        .map(|(i, p)| if active[i] { linear(&index(p)) } else { usize::MAX })
+        .map(|(i, p)| {
+            if active[i] {
+                linear(&index(p))
+            } else {
+                usize::MAX
+            }
+        })
         .collect();
     for &c in &cells {
         if c != usize::MAX {
