@@ -86,6 +86,35 @@ pub enum Command {
         #[arg(long = "fix")]
         fixes: Vec<String>,
     },
+    /// The main job on the embedded default case: SPHysics 3D test case 5 (dam break against
+    /// a square column, 29,814 particles, guide §4.6), generated and run to a short end time.
+    Demo {
+        /// Output folder.
+        #[arg(short, long, default_value = "out/case5_3d")]
+        output: PathBuf,
+        /// End time (s); the guide's case runs to 2 s.
+        #[arg(long, default_value_t = 0.1)]
+        tmax: f64,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// Benchmark the solver on a case folder or case file: a fixed number of steps without
+    /// output; prints particles, neighbours per particle, threads, CPU µs per particle-step and
+    /// CPU ns per neighbour interaction.
+    Bench {
+        /// A case folder (INDAT, IPART) or a Case file (generated into a temporary folder).
+        case: PathBuf,
+        /// Steps to run.
+        #[arg(long, default_value_t = 50)]
+        steps: u64,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Dimension of a Case file's question flow (2 or 3).
+        #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+        dim: u8,
+    },
     /// Convert a particle file (IPART / PART_nnnn / DETPART_nnnn / EPART) between the legacy
     /// text format and the binary (Fortran unformatted sequential) variant.
     Convert {
@@ -176,6 +205,52 @@ pub fn run_gen(dim: u8, case_file: Option<&Path>, output: &Path, fbtype: FbTypeA
         }
     }
     let _ = writeln!(out, " Generated np = {} particles", g.particles.len());
+    Ok(())
+}
+
+/// The embedded default case: SPHysics 3D test case 5 (`legacy_inputs/Case5_3D.txt`).
+pub const DEMO_CASE: &str = include_str!("../legacy_inputs/Case5_3D.txt");
+
+/// The `bench` subcommand.
+pub fn bench(case: &Path, steps: u64, threads: Option<usize>, dim: u8) -> Result<()> {
+    use crate::solver::run::{run, RunOptions};
+    let dir = if case.is_dir() {
+        case.to_path_buf()
+    } else {
+        let d = std::env::temp_dir().join(format!("sphysics_bench_{}", std::process::id()));
+        let opts = crate::case::parse::ParseOptions {
+            dim: if dim == 3 { Dim::Three } else { Dim::Two },
+            ..Default::default()
+        };
+        let c = crate::case::Case::read(case, &opts)?;
+        crate::gen::generate(&c)?.write(&d)?;
+        d
+    };
+    if let Some(n) = threads {
+        let _ = rayon::ThreadPoolBuilder::new().num_threads(n).build_global();
+    }
+    let cpu0 = cpu_seconds();
+    let s = run(&RunOptions {
+        dir: dir.clone(),
+        max_steps: Some(steps),
+        no_output: true,
+        ..Default::default()
+    })?;
+    let cpu = cpu_seconds() - cpu0;
+    let ps = s.np as f64 * s.steps.max(1) as f64;
+    println!("case: {}", case.display());
+    println!("particles: {}", s.np);
+    println!("steps: {}", s.steps);
+    println!("threads: {}", rayon::current_num_threads());
+    println!("neighbours per particle: {:.1}", s.mean_neighbours);
+    println!("wall s: {:.3}", s.wall_s);
+    println!("CPU s: {:.3}", cpu);
+    println!("CPU us per particle-step: {:.3}", 1e6 * cpu / ps);
+    println!("wall us per particle-step: {:.3}", 1e6 * s.wall_s / ps);
+    println!(
+        "CPU ns per neighbour interaction: {:.2}",
+        1e9 * cpu / s.interactions.max(1) as f64
+    );
     Ok(())
 }
 
@@ -284,6 +359,27 @@ pub fn run(cli: Cli) -> Result<i32> {
         } => {
             run_gen(dim, Some(&case_file), &output, FbTypeArg::Auto)?;
             run_solver(&output, threads, tmax, &fixes)?;
+            Ok(0)
+        }
+        Command::Demo {
+            output,
+            tmax,
+            threads,
+        } => {
+            std::fs::create_dir_all(&output).map_err(|e| Error::io(&output, e))?;
+            let case = output.join("Case5_3D.txt");
+            std::fs::write(&case, DEMO_CASE).map_err(|e| Error::io(&case, e))?;
+            run_gen(3, Some(&case), &output, FbTypeArg::Auto)?;
+            run_solver(&output, threads, Some(tmax), &[])?;
+            Ok(0)
+        }
+        Command::Bench {
+            case,
+            steps,
+            threads,
+            dim,
+        } => {
+            bench(&case, steps, threads, dim)?;
             Ok(0)
         }
         Command::Convert {
