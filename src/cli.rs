@@ -227,7 +227,9 @@ pub fn bench(case: &Path, steps: u64, threads: Option<usize>, dim: u8) -> Result
         d
     };
     if let Some(n) = threads {
-        let _ = rayon::ThreadPoolBuilder::new().num_threads(n).build_global();
+        let _ = rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global();
     }
     let cpu0 = cpu_seconds();
     let s = run(&RunOptions {

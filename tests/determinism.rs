@@ -10,7 +10,14 @@ use sphysics::solver::run::{run, RunOptions};
 use std::path::{Path, PathBuf};
 
 fn run_with_threads(case_file: &Path, dim: Dim, tmax: f64, threads: usize) -> PathBuf {
-    let case = Case::read(case_file, &ParseOptions { dim, ..Default::default() }).unwrap();
+    let case = Case::read(
+        case_file,
+        &ParseOptions {
+            dim,
+            ..Default::default()
+        },
+    )
+    .unwrap();
     let dir = std::env::temp_dir().join(format!(
         "sphysics_det_{}_{}_{threads}",
         std::process::id(),
@@ -18,7 +25,10 @@ fn run_with_threads(case_file: &Path, dim: Dim, tmax: f64, threads: usize) -> Pa
     ));
     let _ = std::fs::remove_dir_all(&dir);
     sphysics::gen::generate(&case).unwrap().write(&dir).unwrap();
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
     pool.install(|| {
         run(&RunOptions {
             dir: dir.clone(),

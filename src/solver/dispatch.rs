@@ -17,8 +17,9 @@ use std::path::Path;
 
 /// The per-pass physics of a case: force evaluation and density filters.
 pub trait Physics<const D: usize>: Send + Sync {
-    /// One force evaluation (KGC pre-pass included); returns `visc_dt`.
-    fn forces(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) -> f64;
+    /// One force evaluation (KGC pre-pass included); returns `visc_dt` and the number of
+    /// directed pair interactions.
+    fn forces(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) -> (f64, u64);
     /// Shepard filter.
     fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>);
     /// MLS filter.
@@ -41,7 +42,7 @@ struct Concrete<K, C, V> {
 impl<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize> Physics<D>
     for Concrete<K, C, V>
 {
-    fn forces(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) -> f64 {
+    fn forces(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) -> (f64, u64) {
         let kgc: Vec<SMatrix<f64, D, D>> = if C::CODE == 2 {
             forces::kgc_matrices(s, nl, &self.k, per)
         } else {

@@ -40,7 +40,11 @@ pub fn shepard<K: Kernel, const D: usize>(
                 if b < nb {
                     continue;
                 }
-                let w = k.w(per.delta(&st.x[a], &st.x[b]).norm());
+                let r2 = per.delta(&st.x[a], &st.x[b]).norm_squared();
+                if r2 >= k.support2() || r2 <= 1e-18 {
+                    continue;
+                }
+                let w = k.w(r2.sqrt());
                 sw += w * st.vol[b];
                 nw += w * st.m[b];
             }
@@ -80,7 +84,11 @@ pub fn mls<K: Kernel, const D: usize>(s: &mut State<D>, nl: &Neighbours, k: &K, 
                     continue;
                 }
                 let d: SVector<f64, D> = per.delta(&st.x[a], &st.x[b]);
-                let w = k.w(d.norm()) * st.vol[b];
+                let r2 = d.norm_squared();
+                if r2 >= k.support2() || r2 <= 1e-18 {
+                    continue;
+                }
+                let w = k.w(r2.sqrt()) * st.vol[b];
                 let mut v = vec![1.0; n];
                 for i in 0..D {
                     v[i + 1] = d[i];
@@ -112,7 +120,11 @@ pub fn mls<K: Kernel, const D: usize>(s: &mut State<D>, nl: &Neighbours, k: &K, 
                     continue;
                 }
                 let d = per.delta(&st.x[a], &st.x[b]);
-                let w = k.w(d.norm());
+                let r2 = d.norm_squared();
+                if r2 >= k.support2() || r2 <= 1e-18 {
+                    continue;
+                }
+                let w = k.w(r2.sqrt());
                 let mut c = beta[0];
                 for i in 0..D {
                     c += beta[i + 1] * d[i];

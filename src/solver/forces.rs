@@ -31,6 +31,7 @@ struct Rates<const D: usize> {
     visc_dt: f64,
     shepard: f64,
     grad: SMatrix<f64, D, D>,
+    pairs: u32,
 }
 
 /// KGC pre-pass: M_a = −Σ V_b ∇W ⊗ r_ab over the pass's pairs, then L_a = M_a⁻¹ for fluid.
@@ -50,7 +51,11 @@ pub fn kgc_matrices<K: Kernel, const D: usize>(
             for &b in nl.of(a) {
                 let b = b as usize;
                 let d = per.delta(&s.x[a], &s.x[b]);
-                let r = d.norm();
+                let r2 = d.norm_squared();
+                if r2 >= k.support2() || r2 <= 1e-18 {
+                    continue;
+                }
+                let r = r2.sqrt();
                 let g = k.f(r) * d;
                 m -= s.vol[b] * g * d.transpose();
             }
@@ -60,7 +65,8 @@ pub fn kgc_matrices<K: Kernel, const D: usize>(
 }
 
 /// One force evaluation: fills `acc` (without gravity), `rdot`, `tedot`, `xcor`, and for SPS the
-/// new stress; returns the pass's `visc_dt` (signed maximum of r·v/(r² + η²)).
+/// new stress; returns the pass's `visc_dt` (signed maximum of r·v/(r² + η²)) and the number of
+/// (directed) pair interactions.
 #[allow(clippy::too_many_arguments)]
 pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
     s: &mut State<D>,
@@ -71,10 +77,11 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
     kgc: &[SMatrix<f64, D, D>],
     pc: &PassConsts,
     eta2: f64,
-) -> f64 {
+) -> (f64, u64) {
     let n = s.len();
     let pr: Vec<f64> = (0..n).map(|a| s.p[a] / (s.rho[a] * s.rho[a])).collect();
     let tensile = k.tensile_w();
+    let support2 = k.support2();
     let identity = SMatrix::<f64, D, D>::identity();
     let zero_tau = SMatrix::<f64, D, D>::zeros();
     let nb = s.nb;
@@ -90,6 +97,7 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
                 visc_dt: 0.0,
                 shepard: 0.0,
                 grad: SMatrix::zeros(),
+                pairs: 0,
             };
             if st.iflag[a] == 0 {
                 return r;
@@ -109,6 +117,10 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
                 let b = b as usize;
                 let d = per.delta(&st.x[a], &st.x[b]);
                 let r2 = d.norm_squared();
+                if r2 >= support2 || r2 <= 1e-18 {
+                    continue;
+                }
+                r.pairs += 1;
                 let dist = r2.sqrt();
                 let (w, fr) = k.wf(dist);
                 let g = C::grad(la, fr * d);
@@ -154,6 +166,7 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
         })
         .collect();
     let mut visc_dt = 0.0f64;
+    let pairs: u64 = rates.iter().map(|r| u64::from(r.pairs)).sum();
     let w0 = k.w0();
     for (a, r) in rates.iter().enumerate() {
         s.acc[a] = r.acc;
@@ -180,7 +193,7 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
             };
         }
     }
-    visc_dt
+    (visc_dt, pairs)
 }
 
 /// Monaghan's tensile term R for one particle: 0.01·P/ρ² when P > 0, else 0.2·|P/ρ²|.

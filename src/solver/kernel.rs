@@ -21,6 +21,13 @@ pub trait Kernel: Copy + Send + Sync + 'static {
     }
     /// W(0). SPHysics: `adh`.
     fn w0(&self) -> f64;
+    /// The smoothing length.
+    fn h(&self) -> f64;
+    /// (2h)²: pairs interact when r² < (2h)².
+    #[inline(always)]
+    fn support2(&self) -> f64 {
+        4.0 * self.h() * self.h()
+    }
     /// W(Δp) when the tensile correction is on for this kernel. SPHysics: `index_tensile`.
     fn tensile_w(&self) -> Option<f64>;
 }
@@ -58,6 +65,9 @@ impl Kernel for Gaussian {
     fn f(&self, r: f64) -> f64 {
         let q = r / self.h;
         self.f1 * (-q * q).exp() / self.h
+    }
+    fn h(&self) -> f64 {
+        self.h
     }
     fn w0(&self) -> f64 {
         self.a2
@@ -97,6 +107,9 @@ impl Kernel for Quadratic {
     fn f(&self, r: f64) -> f64 {
         let q = r / self.h;
         self.e1 * (0.5 * q - 1.0) / r
+    }
+    fn h(&self) -> f64 {
+        self.h
     }
     fn w0(&self) -> f64 {
         self.b1
@@ -149,6 +162,9 @@ impl Kernel for CubicSpline {
         } else {
             (self.c1 + self.d1 * q) / self.h
         }
+    }
+    fn h(&self) -> f64 {
+        self.h
     }
     fn w0(&self) -> f64 {
         self.a2
@@ -205,6 +221,9 @@ impl Kernel for Wendland {
         let q = r / self.h;
         let t = 1.0 - 0.5 * q;
         self.bwen * t * t * t / self.h
+    }
+    fn h(&self) -> f64 {
+        self.h
     }
     fn w0(&self) -> f64 {
         self.awen

@@ -65,16 +65,18 @@ impl Neighbours {
 }
 
 /// Builds the lists of every particle with `active[a]`, holding the active particles b ≠ a
-/// with 1e-18 < r² < (2h)², except pairs of two boundary particles (indices below `nb`).
+/// with 1e-18 < r² < `radius`², except pairs of two boundary particles (indices below `nb`).
+/// With `radius` = 2h + skin the lists stay valid (a superset of the pairs within 2h) until
+/// some particle has moved more than skin/2; users re-test r < 2h.
 pub fn build<const D: usize>(
     x: &[SVector<f64, D>],
     active: &[bool],
-    h: f64,
+    radius: f64,
     per: &Periodic<D>,
     nb: usize,
 ) -> Neighbours {
     let n = x.len();
-    let cell = 2.0 * h;
+    let cell = radius;
     let mut lo = [f64::INFINITY; D];
     let mut hi = [f64::NEG_INFINITY; D];
     for (i, p) in x.iter().enumerate() {
@@ -175,7 +177,7 @@ pub fn build<const D: usize>(
             out
         })
         .collect();
-    let h2 = 4.0 * h * h;
+    let h2 = radius * radius;
     let periodic = per.length.iter().any(|&l| l > 0.0);
     const CHUNK: usize = 512;
     let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..n.div_ceil(CHUNK))

@@ -17,6 +17,9 @@ use nalgebra::{SMatrix, SVector};
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
+/// Neighbour-list skin in units of h.
+const SKIN: f64 = 0.3;
+
 /// Switches that fix SPHysics quirks (ALGORITHMS.md §25). By default every quirk is
 /// reproduced, because that is what users compare against. SPHysics: none (`--fix NAME`).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -84,7 +87,7 @@ pub struct RunSummary {
     pub lost: usize,
     /// Wall-clock seconds in the main loop.
     pub wall_s: f64,
-    /// Mean neighbours per particle (last force evaluation).
+    /// Mean neighbours (within 2h) per particle and force evaluation.
     pub mean_neighbours: f64,
     /// Pair interactions evaluated (gather form counts each pair from both sides).
     pub interactions: u64,
@@ -155,11 +158,14 @@ struct Sim<const D: usize> {
     dt2: f64,
     dt_new: f64,
     nl: Neighbours,
+    nl_x0: Vec<SVector<f64, D>>,
+    nl_active: Vec<bool>,
     xmin_c: [f64; D],
     xmax_c: [f64; D],
     xtrash: f64,
     lost: usize,
     interactions: u64,
+    evaluations: u64,
     file: PathBuf,
 }
 
@@ -352,11 +358,14 @@ impl<const D: usize> Sim<D> {
             dt2: 0.0,
             dt_new: dt0,
             nl: Neighbours::default(),
+            nl_x0: Vec::new(),
+            nl_active: Vec::new(),
             xmin_c,
             xmax_c,
             xtrash: 2.0 * (xmax_all + 0.1 * h),
             lost: 0,
             interactions: 0,
+            evaluations: 0,
             s,
             d,
             file,
@@ -434,9 +443,26 @@ impl<const D: usize> Sim<D> {
         self.check_limits()?;
         let nb = self.s.nb;
         let active: Vec<bool> = self.s.iflag.iter().map(|&f| f == 1).collect();
-        self.nl = neighbours::build(&self.s.x, &active, self.h, &self.per, nb);
-        self.interactions += self.nl.list.len() as u64;
-        let vd = self.phys.forces(&mut self.s, &self.nl, &self.per);
+        // Verlet-list reuse: rebuild when the active set changed or a particle moved more
+        // than half the skin since the last build (results do not depend on the thread count
+        // either way; the pair loops re-test r < 2h).
+        let skin = SKIN * self.h;
+        let stale = active != self.nl_active
+            || self.nl_x0.len() != self.s.len()
+            || self
+                .s
+                .x
+                .iter()
+                .zip(&self.nl_x0)
+                .any(|(x, x0)| (x - x0).norm_squared() > 0.25 * skin * skin);
+        if stale {
+            self.nl = neighbours::build(&self.s.x, &active, 2.0 * self.h + skin, &self.per, nb);
+            self.nl_x0 = self.s.x.clone();
+            self.nl_active = active;
+        }
+        let (vd, pairs) = self.phys.forces(&mut self.s, &self.nl, &self.per);
+        self.interactions += pairs;
+        self.evaluations += 1;
         if vd > self.visc_dt {
             self.visc_dt = vd;
         }
@@ -1023,7 +1049,7 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
         },
         lost: sim.lost,
         wall_s: start.elapsed().as_secs_f64(),
-        mean_neighbours: sim.nl.mean(),
+        mean_neighbours: sim.interactions as f64 / (sim.evaluations.max(1) as f64 * np as f64),
         interactions: sim.interactions,
     })
 }
