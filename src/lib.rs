@@ -6,6 +6,14 @@
 //! This crate reads and writes every legacy SPHysics file byte for byte ([`io`], on top of the
 //! gfortran I/O emulation in [`fortran`]), reports every bad input as a located [`Error`], and
 //! summarises case folders ([`info`]).
+//!
+//! ```
+//! use sphysics::fortran::{fixed, ld_write};
+//! // The fields SPHysics writes, digit for digit:
+//! assert_eq!(fixed::e16_8(0.03), "  0.30000000E-01");
+//! assert_eq!(ld_write::r4(0.3, ld_write::Dialect::Modern), "  0.300000012    ");
+//! assert_eq!(ld_write::int(5123), "        5123");
+//! ```
 
 #![warn(missing_docs)]
 
