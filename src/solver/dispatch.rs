@@ -24,6 +24,8 @@ pub trait Physics<const D: usize>: Send + Sync {
     fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>);
     /// MLS filter.
     fn mls(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>);
+    /// Fluid vorticity, 1 (2D) or 3 (3D) components per particle.
+    fn vorticity(&self, s: &State<D>, nl: &Neighbours, per: &Periodic<D>) -> Vec<f64>;
     /// W(0).
     fn w0(&self) -> f64;
     /// A name for logs: kernel / correction / viscosity.
@@ -55,6 +57,9 @@ impl<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize> Physics<D>
     }
     fn mls(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) {
         filter::mls(s, nl, &self.k, per);
+    }
+    fn vorticity(&self, s: &State<D>, nl: &Neighbours, per: &Periodic<D>) -> Vec<f64> {
+        forces::vorticity::<K, C, D>(s, nl, &self.k, per)
     }
     fn w0(&self) -> f64 {
         self.k.w0()

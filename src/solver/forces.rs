@@ -205,3 +205,55 @@ fn tensile_r(p: f64, pr: f64) -> f64 {
         0.2 * pr.abs()
     }
 }
+
+/// Vorticity of the fluid (ALGORITHMS.md §9.4): ω_a = Σ_b (m_b/ρ_a) (v_a − v_b) × g_a over
+/// fluid neighbours; 2D gives the single component ω_y = ∂u/∂z − ∂w/∂x, 3D the vector.
+/// Boundary particles get 0. SPHysics accumulates it inside the output step's force loops;
+/// we evaluate it on the state written to PART (documented difference).
+pub fn vorticity<K: Kernel, C: Correction<D>, const D: usize>(
+    s: &State<D>,
+    nl: &Neighbours,
+    k: &K,
+    per: &Periodic<D>,
+) -> Vec<f64> {
+    let kgc = if C::CODE == 2 {
+        kgc_matrices(s, nl, k, per)
+    } else {
+        Vec::new()
+    };
+    let identity = SMatrix::<f64, D, D>::identity();
+    let ncomp = if D == 3 { 3 } else { 1 };
+    let rows: Vec<[f64; 3]> = (0..s.len())
+        .into_par_iter()
+        .map(|a| {
+            let mut w = [0.0; 3];
+            if a < s.nb || s.iflag[a] == 0 {
+                return w;
+            }
+            let la = if kgc.is_empty() { &identity } else { &kgc[a] };
+            for &b in nl.of(a) {
+                let b = b as usize;
+                if b < s.nb {
+                    continue;
+                }
+                let d = per.delta(&s.x[a], &s.x[b]);
+                let r2 = d.norm_squared();
+                if r2 >= k.support2() || r2 <= 1e-18 {
+                    continue;
+                }
+                let g = C::grad(la, k.f(r2.sqrt()) * d);
+                let dv = s.v[a] - s.v[b];
+                let f = s.m[b] / s.rho[a];
+                if D == 3 {
+                    w[0] += f * (dv[1] * g[2] - dv[2] * g[1]);
+                    w[1] += f * (dv[2] * g[0] - dv[0] * g[2]);
+                    w[2] += f * (dv[0] * g[1] - dv[1] * g[0]);
+                } else {
+                    w[0] += f * (dv[1] * g[0] - dv[0] * g[1]);
+                }
+            }
+            w
+        })
+        .collect();
+    rows.iter().flat_map(|r| r[..ncomp].to_vec()).collect()
+}

@@ -994,6 +994,13 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
             ngrab += 1;
             let name = format!("PART_{ngrab:04}");
             out.particles(&name, &sim.particles())?;
+            if d.i_vort == 1 && out.enabled {
+                let v = crate::io::vort::Vort {
+                    dim,
+                    values: sim.phys.vorticity(&sim.s, &sim.nl, &sim.per),
+                };
+                v.write(&dir.join(format!("VORT_{ngrab:04}")))?;
+            }
             out.dt_row(tnow, sim.dt1, sim.dt2, sim.dt_new)?;
             out.floating_restart()?;
             out.restart(&Restart {

@@ -1,0 +1,141 @@
+//! Invariants of the solver's building blocks (issue 4): momentum conservation of the pair
+//! pass in a fully periodic box without gravity or walls, and the vorticity of a solid-body
+//! rotation. (Kernel integrals are unit tests in `src/solver/kernel.rs`.)
+
+use nalgebra::{SMatrix, SVector};
+use sphysics::solver::correction::NoCorrection;
+use sphysics::solver::forces::{pass, vorticity, PassConsts};
+use sphysics::solver::kernel::{CubicSpline, Kernel, Wendland};
+use sphysics::solver::neighbours::{build, Periodic};
+use sphysics::solver::viscosity::Artificial;
+use sphysics::solver::State;
+
+/// A jittered lattice of n×n fluid particles in a periodic [0, L)² box.
+fn periodic_state(n: usize, dx: f64, seed: u64) -> State<2> {
+    let mut rng = seed;
+    let mut next = || {
+        rng = rng.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((rng >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+    };
+    let mut x = Vec::new();
+    let mut v = Vec::new();
+    for i in 0..n {
+        for k in 0..n {
+            x.push(SVector::<f64, 2>::new(
+                (i as f64 + 0.5 + 0.2 * next()) * dx,
+                (k as f64 + 0.5 + 0.2 * next()) * dx,
+            ));
+            v.push(SVector::<f64, 2>::new(0.3 * next(), 0.3 * next()));
+        }
+    }
+    let np = x.len();
+    let rho: Vec<f64> = (0..np).map(|_| 1000.0 * (1.0 + 0.01 * next())).collect();
+    let m = vec![1000.0 * dx * dx; np];
+    let p: Vec<f64> = rho.iter().map(|r| 1e4 * ((r / 1000.0f64).powi(7) - 1.0)).collect();
+    State {
+        nb: 0,
+        nbf: 0,
+        vol: (0..np).map(|a| m[a] / rho[a]).collect(),
+        c: vec![20.0; np],
+        te: vec![0.0; np],
+        iflag: vec![1; np],
+        acc: vec![SVector::zeros(); np],
+        rdot: vec![0.0; np],
+        tedot: vec![0.0; np],
+        xcor: vec![SVector::zeros(); np],
+        tau: vec![SMatrix::zeros(); np],
+        x,
+        v,
+        rho,
+        p,
+        m,
+    }
+}
+
+#[test]
+fn periodic_box_conserves_momentum_over_1000_steps() {
+    let (n, dx) = (24, 0.01);
+    let l = n as f64 * dx;
+    let h = 1.3 * dx;
+    let mut s = periodic_state(n, dx, 7);
+    let per = Periodic {
+        length: [l, l],
+        min: [0.0, 0.0],
+    };
+    let k = CubicSpline::new(h, 2);
+    let visc = Artificial {
+        alpha: 0.1,
+        h,
+        eta2: 0.01 * h * h,
+    };
+    let pc = PassConsts {
+        eps: 0.5,
+        smag: 0.0,
+        blin: 0.0,
+    };
+    let momentum = |s: &State<2>| {
+        s.v.iter()
+            .zip(&s.m)
+            .fold(SVector::<f64, 2>::zeros(), |acc, (v, m)| acc + *m * v)
+    };
+    let scale = |s: &State<2>| s.v.iter().zip(&s.m).map(|(v, m)| m * v.norm()).sum::<f64>();
+    let p0 = momentum(&s);
+    let dt = 1e-5;
+    let active = vec![true; s.len()];
+    for step in 0..1000 {
+        let nl = build(&s.x, &active, 2.0 * h, &per, 0);
+        pass::<CubicSpline, NoCorrection, Artificial, 2>(
+            &mut s, &nl, &k, &visc, &per, &[], &pc, 0.01 * h * h,
+        );
+        if step == 0 {
+            // One evaluation: the pair forces cancel.
+            let f: SVector<f64, 2> =
+                s.acc.iter().zip(&s.m).fold(SVector::zeros(), |a, (x, m)| a + *m * x);
+            let fs: f64 = s.acc.iter().zip(&s.m).map(|(x, m)| m * x.norm()).sum();
+            assert!(f.norm() <= 1e-12 * fs, "net force {f:?} vs {fs}");
+        }
+        for a in 0..s.len() {
+            let acc = s.acc[a];
+            s.v[a] += dt * acc;
+            let xc = s.xcor[a];
+            let mut xn = s.x[a] + dt * (s.v[a] + xc);
+            for c in 0..2 {
+                xn[c] = xn[c].rem_euclid(l);
+            }
+            s.x[a] = xn;
+            s.rho[a] += dt * s.rdot[a];
+        }
+    }
+    let p1 = momentum(&s);
+    let rel = (p1 - p0).norm() / scale(&s);
+    assert!(rel < 1e-12, "momentum drift {rel:e}: {p0:?} -> {p1:?}");
+}
+
+#[test]
+fn solid_body_rotation_has_vorticity_two_omega() {
+    let (n, dx) = (30, 0.01);
+    let omega = 2.0;
+    let mut s = periodic_state(n, dx, 3);
+    let c = SVector::<f64, 2>::new(0.15, 0.15);
+    for a in 0..s.len() {
+        // Regular lattice (no jitter) for a clean estimate.
+        let (i, k) = (a / n, a % n);
+        s.x[a] = SVector::<f64, 2>::new((i as f64 + 0.5) * dx, (k as f64 + 0.5) * dx);
+        let r = s.x[a] - c;
+        // v = Ω × r with Ω along +y in the x–z plane: (u, w) = (Ω z', −Ω x').
+        s.v[a] = SVector::<f64, 2>::new(omega * r[1], -omega * r[0]);
+        s.rho[a] = 1000.0;
+    }
+    let h = 1.5 * dx;
+    let k = Wendland::new(h, 2);
+    let active = vec![true; s.len()];
+    let per = Periodic::none();
+    let nl = build(&s.x, &active, 2.0 * h, &per, 0);
+    let w = vorticity::<Wendland, NoCorrection, 2>(&s, &nl, &k, &per);
+    for a in 0..s.len() {
+        if (s.x[a] - c).norm() < 0.08 {
+            // ∂u/∂z − ∂w/∂x = Ω + Ω, to the accuracy of the plain SPH gradient at h = 1.5 dx.
+            assert!((w[a] - 2.0 * omega).abs() < 0.02 * 2.0 * omega, "ω = {} at {a}", w[a]);
+        }
+    }
+}
