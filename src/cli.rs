@@ -283,6 +283,7 @@ pub fn run_solver(
         tmax,
         fixes: f,
         verbose: false,
+        progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
         ..Default::default()
     })?;
     let cpu = cpu_seconds() - cpu0;

@@ -72,6 +72,8 @@ pub struct RunOptions {
     pub no_output: bool,
     /// Print SPHysics-like progress lines on stdout.
     pub verbose: bool,
+    /// Show a progress bar with ETA on stderr.
+    pub progress: bool,
 }
 
 /// What a run did.
@@ -965,6 +967,18 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
     let start = std::time::Instant::now();
     let mut steps = 0u64;
     let np = sim.s.len();
+    let bar = if opts.progress {
+        let b = indicatif::ProgressBar::new(1000);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{bar:40} t = {msg} s  [{elapsed_precise} elapsed, ETA {eta}]",
+            )
+            .expect("valid template"),
+        );
+        Some(b)
+    } else {
+        None
+    };
     loop {
         let now = if opts.fixes.time_f64 {
             time64 as f32
@@ -1034,6 +1048,9 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
             out.particles(&format!("DETPART_{ngrab_det:04}"), &sim.particles())?;
             out.dt_row(tnow, sim.dt1, sim.dt2, sim.dt_new)?;
         }
+    }
+    if let Some(b) = bar {
+        b.finish_and_clear();
     }
     let finished = opts.max_steps.is_none_or(|m| steps < m);
     if finished {
