@@ -14,7 +14,9 @@ use sphysics::solver::State;
 fn periodic_state(n: usize, dx: f64, seed: u64) -> State<2> {
     let mut rng = seed;
     let mut next = || {
-        rng = rng.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        rng = rng
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((rng >> 11) as f64 / (1u64 << 53) as f64) - 0.5
     };
     let mut x = Vec::new();
@@ -31,7 +33,10 @@ fn periodic_state(n: usize, dx: f64, seed: u64) -> State<2> {
     let np = x.len();
     let rho: Vec<f64> = (0..np).map(|_| 1000.0 * (1.0 + 0.01 * next())).collect();
     let m = vec![1000.0 * dx * dx; np];
-    let p: Vec<f64> = rho.iter().map(|r| 1e4 * ((r / 1000.0f64).powi(7) - 1.0)).collect();
+    let p: Vec<f64> = rho
+        .iter()
+        .map(|r| 1e4 * ((r / 1000.0f64).powi(7) - 1.0))
+        .collect();
     State {
         nb: 0,
         nbf: 0,
@@ -85,12 +90,22 @@ fn periodic_box_conserves_momentum_over_1000_steps() {
     for step in 0..1000 {
         let nl = build(&s.x, &active, 2.0 * h, &per, 0);
         pass::<CubicSpline, NoCorrection, Artificial, 2>(
-            &mut s, &nl, &k, &visc, &per, &[], &pc, 0.01 * h * h,
+            &mut s,
+            &nl,
+            &k,
+            &visc,
+            &per,
+            &[],
+            &pc,
+            0.01 * h * h,
         );
         if step == 0 {
             // One evaluation: the pair forces cancel.
-            let f: SVector<f64, 2> =
-                s.acc.iter().zip(&s.m).fold(SVector::zeros(), |a, (x, m)| a + *m * x);
+            let f: SVector<f64, 2> = s
+                .acc
+                .iter()
+                .zip(&s.m)
+                .fold(SVector::zeros(), |a, (x, m)| a + *m * x);
             let fs: f64 = s.acc.iter().zip(&s.m).map(|(x, m)| m * x.norm()).sum();
             assert!(f.norm() <= 1e-12 * fs, "net force {f:?} vs {fs}");
         }
@@ -135,7 +150,11 @@ fn solid_body_rotation_has_vorticity_two_omega() {
     for a in 0..s.len() {
         if (s.x[a] - c).norm() < 0.08 {
             // ∂u/∂z − ∂w/∂x = Ω + Ω, to the accuracy of the plain SPH gradient at h = 1.5 dx.
-            assert!((w[a] - 2.0 * omega).abs() < 0.02 * 2.0 * omega, "ω = {} at {a}", w[a]);
+            assert!(
+                (w[a] - 2.0 * omega).abs() < 0.02 * 2.0 * omega,
+                "ω = {} at {a}",
+                w[a]
+            );
         }
     }
 }

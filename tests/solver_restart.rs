@@ -41,7 +41,10 @@ fn restart_mode_1_continues_from_the_last_part() {
     })
     .unwrap();
     assert!(second.steps > 0 && second.time > first.time);
-    assert!(dir.join("PART_0011").exists(), "numbering continues after PART_0010");
+    assert!(
+        dir.join("PART_0011").exists(),
+        "numbering continues after PART_0010"
+    );
     let r2 = Restart::read(&dir.join("RESTART")).unwrap();
     assert!(r2.itime > r.itime && r2.ngrab > 10);
     // DT is appended to (one header, more rows), as SPHysics does in modes 1 and 3.
@@ -50,7 +53,11 @@ fn restart_mode_1_continues_from_the_last_part() {
     assert!(Dt::read(&dir.join("DT")).unwrap().rows.len() > rows_before);
     // ENERGY is rewritten from the restart time.
     let e = sphysics::io::energy::Energy::read(&dir.join("ENERGY")).unwrap();
-    assert!((e.rows[0][0] - r.time).abs() < 1e-6, "first ENERGY row at {}", e.rows[0][0]);
+    assert!(
+        (e.rows[0][0] - r.time).abs() < 1e-6,
+        "first ENERGY row at {}",
+        e.rows[0][0]
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -94,5 +101,83 @@ fn time_accumulates_in_real4_unless_fixed() {
     assert_eq!(fixed.steps, compat.steps);
     assert!((fixed.time - compat.time).abs() < 1e-8);
     assert_ne!(fixed.time, compat.time);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn step_time_fix_advances_time_by_the_dt_used() {
+    let dir = case1_early("st");
+    let opts = |fixes| RunOptions {
+        dir: dir.clone(),
+        tmax: Some(0.0015),
+        fixes,
+        ..Default::default()
+    };
+    let compat = run(&opts(Fixes::default())).unwrap();
+    let fixed = run(&opts(Fixes {
+        step_time: true,
+        ..Default::default()
+    }))
+    .unwrap();
+    // Compat: time is the sum of the NEW dts; fixed: of the dts used (the first is INDAT's
+    // 1e-4, later ones ≈ 1.7e-4), so after the same number of steps the fixed time is behind.
+    let n = compat.steps.min(fixed.steps);
+    assert!(n >= 5);
+    assert!(
+        fixed.steps >= compat.steps,
+        "{} vs {}",
+        fixed.steps,
+        compat.steps
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn ideal_gas_is_refused_in_compat_mode_and_has_pressure_with_the_te0_fix() {
+    // Case 1 early with the ideal-gas EoS: the coefficient answer becomes TE0 = 10.
+    let f = common::fixtures().join("sphysics2d/Case1/case/Case1_early.txt");
+    let text = std::fs::read_to_string(&f).unwrap();
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let k = lines
+        .iter()
+        .position(|l| l.contains("Equation of State"))
+        .unwrap();
+    lines[k] = format!("2{}", &lines[k][1..]);
+    let case_text = lines.join("\n") + "\n";
+    let case = sphysics::case::parse::parse_case(&f, &case_text, &ParseOptions::default()).unwrap();
+    assert_eq!(case.eos, 2);
+    assert_eq!(case.te0, 10.0);
+    let dir = std::env::temp_dir().join(format!("sphysics_ideal_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut g = sphysics::gen::generate(&case).unwrap();
+    // SPHysicsgen's hydrostatic density divides by B, which is 0 for the ideal gas (it writes
+    // infinite densities); start this test from a uniform gas at ρ0 = 1 instead.
+    for i in 801..g.particles.len() {
+        g.particles.rho[i] = 1.0;
+        g.particles.p[i] = 0.0;
+        g.particles.m[i] = 0.5 * 0.03 * 0.03;
+    }
+    g.write(&dir).unwrap();
+    let e = run(&RunOptions {
+        dir: dir.clone(),
+        ..Default::default()
+    })
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("--fix ideal-gas-te0"), "{e}");
+    run(&RunOptions {
+        dir: dir.clone(),
+        tmax: Some(0.0005),
+        fixes: Fixes {
+            ideal_gas_te0: true,
+            ..Default::default()
+        },
+        ..Default::default()
+    })
+    .unwrap();
+    let t = sphysics::io::part::Particles::read(&dir.join("EPART"), None).unwrap();
+    // p = ρ(γ − 1)e with ρ ≈ 1 (the generator's ideal-gas ρ0), e ≈ 10: about 4 Pa.
+    let p = t.p[801..].iter().sum::<f64>() / (t.len() - 801) as f64;
+    assert!((p - 4.0).abs() < 0.5, "mean p = {p}");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -32,7 +32,12 @@ fn stats(t: &Particles, nb: usize) -> Stats {
             lost.push(i);
         }
     }
-    Stats { front, ke, pe, lost }
+    Stats {
+        front,
+        ke,
+        pe,
+        lost,
+    }
 }
 
 fn compare_short(case_file: &Path, reference: &Path, tag: &str) -> Vec<String> {
@@ -60,11 +65,7 @@ fn compare_short(case_file: &Path, reference: &Path, tag: &str) -> Vec<String> {
         }
     }
     let peak = |f: &dyn Fn(&Stats) -> f64| rows.iter().map(|r| f(&r.2).abs()).fold(0.0, f64::max);
-    let (fpk, kpk, ppk) = (
-        peak(&|s| s.front),
-        peak(&|s| s.ke),
-        peak(&|s| s.pe - pe0),
-    );
+    let (fpk, kpk, ppk) = (peak(&|s| s.front), peak(&|s| s.ke), peak(&|s| s.pe - pe0));
     let mut bad = Vec::new();
     for (name, a, b) in &rows {
         let df = (a.front - b.front).abs() / fpk;
@@ -79,7 +80,10 @@ fn compare_short(case_file: &Path, reference: &Path, tag: &str) -> Vec<String> {
             ));
         }
         if a.lost != b.lost {
-            bad.push(format!("{tag} {name}: lost {:?} vs the Fortran's {:?}", a.lost, b.lost));
+            bad.push(format!(
+                "{tag} {name}: lost {:?} vs the Fortran's {:?}",
+                a.lost, b.lost
+            ));
         }
     }
     if rows.is_empty() {
@@ -92,7 +96,11 @@ fn compare_short(case_file: &Path, reference: &Path, tag: &str) -> Vec<String> {
 #[test]
 fn case1_short_run_agrees_with_the_fortran() {
     let root = common::fixtures().join("sphysics2d/Case1");
-    let bad = compare_short(&root.join("case/Case1_short.txt"), &root.join("short"), "Case1");
+    let bad = compare_short(
+        &root.join("case/Case1_short.txt"),
+        &root.join("short"),
+        "Case1",
+    );
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
 
@@ -101,7 +109,9 @@ fn option_variants_short_runs_agree_with_the_fortran() {
     let root = common::fixtures().join("sphysics2d_options");
     let mut bad = Vec::new();
     let mut n = 0;
-    for id in ["BASE", "K1", "K3", "A2", "A3", "F0", "F1", "C2", "V3", "D1", "P1"] {
+    for id in [
+        "BASE", "K1", "K3", "A2", "A3", "F0", "F1", "C2", "V3", "D1", "P1",
+    ] {
         let case = root.join(format!("{id}/case/{id}_short.txt"));
         let reference = root.join(format!("{id}/short"));
         if case.exists() && reference.is_dir() {

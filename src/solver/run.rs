@@ -33,6 +33,12 @@ pub struct Fixes {
     /// Morris EoS: give it the sound speed √(γB/ρ0) (item 3); without it p ≡ 0 and the run is
     /// refused.
     pub morris_sound_speed: bool,
+    /// Ideal gas: start the thermal energy at INDAT's TE0 (item 3); SPHysics reads TE0 but
+    /// starts every particle at 0, so p = c = 0 and the run is refused without the fix.
+    pub ideal_gas_te0: bool,
+    /// Predictor–corrector and symplectic: advance `time` by the dt the step was integrated
+    /// with, not by the new dt computed at its end (item 1).
+    pub step_time: bool,
 }
 
 impl Fixes {
@@ -42,14 +48,19 @@ impl Fixes {
             "time-f64" => self.time_f64 = true,
             "beeman" => self.beeman = true,
             "morris-sound-speed" => self.morris_sound_speed = true,
+            "ideal-gas-te0" => self.ideal_gas_te0 = true,
+            "step-time" => self.step_time = true,
             "all" => {
                 self.time_f64 = true;
                 self.beeman = true;
                 self.morris_sound_speed = true;
+                self.ideal_gas_te0 = true;
+                self.step_time = true;
             }
             _ => {
                 return Err(format!(
-                    "unknown fix '{name}' (known: time-f64, beeman, morris-sound-speed, all)"
+                    "unknown fix '{name}' (known: time-f64, beeman, morris-sound-speed, \
+                     ideal-gas-te0, step-time, all)"
                 ))
             }
         }
@@ -222,7 +233,18 @@ impl<const D: usize> Sim<D> {
                     rho0,
                 })
             }
-            2 => EosKind::Ideal(IdealGas { gamma }),
+            2 => {
+                if !fixes.ideal_gas_te0 {
+                    return Err(Error::Unsupported {
+                        location: Location::new(&file, 39),
+                        message: "SPHysics starts the ideal-gas thermal energy at 0 whatever \
+                                  TE0 says, so p = c = 0; rerun with `--fix ideal-gas-te0` to \
+                                  start it at TE0"
+                            .into(),
+                    });
+                }
+                EosKind::Ideal(IdealGas { gamma })
+            }
             v => {
                 return Err(Error::parse(
                     Location::new(&file, 10),
@@ -296,7 +318,14 @@ impl<const D: usize> Sim<D> {
             c: vec![0.0; n],
             m: parts.m.clone(),
             vol: (0..n).map(|i| parts.m[i] / parts.rho[i]).collect(),
-            te: vec![0.0; n],
+            te: vec![
+                if fixes.ideal_gas_te0 {
+                    f64::from(d.te0)
+                } else {
+                    0.0
+                };
+                n
+            ],
             iflag: vec![1; n],
             acc: vec![SVector::zeros(); n],
             rdot: vec![0.0; n],
@@ -993,12 +1022,23 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
         }
         sim.visc_dt = 0.0;
         let ipoute = (now - trec_ini) - outv * ngrab as f32 >= outv;
+        let used = dt;
         let next = sim.step(f64::from(dt))?;
         steps += 1;
         itime += 1;
         dt = next as f32;
-        time += dt;
-        time64 += f64::from(dt);
+        // SPHysics advances time by the NEW dt (§25 item 1) unless `step-time` is on.
+        let advance = if opts.fixes.step_time && sim.integ != Integrator::Verlet {
+            if sim.integ == Integrator::Beeman {
+                dt
+            } else {
+                used
+            }
+        } else {
+            dt
+        };
+        time += advance;
+        time64 += f64::from(advance);
         let tnow = if opts.fixes.time_f64 {
             time64 as f32
         } else {
