@@ -147,13 +147,12 @@ fn solid_body_rotation_has_vorticity_two_omega() {
     let per = Periodic::none();
     let nl = build(&s.x, &active, 2.0 * h, &per, 0);
     let w = vorticity::<Wendland, NoCorrection, 2>(&s, &nl, &k, &per);
-    for a in 0..s.len() {
-        if (s.x[a] - c).norm() < 0.08 {
+    for (a, (x, wa)) in s.x.iter().zip(&w).enumerate() {
+        if (x - c).norm() < 0.08 {
             // ∂u/∂z − ∂w/∂x = Ω + Ω, to the accuracy of the plain SPH gradient at h = 1.5 dx.
             assert!(
-                (w[a] - 2.0 * omega).abs() < 0.02 * 2.0 * omega,
-                "ω = {} at {a}",
-                w[a]
+                (wa - 2.0 * omega).abs() < 0.02 * 2.0 * omega,
+                "ω = {wa} at {a}"
             );
         }
     }
