@@ -1,0 +1,81 @@
+//! 3D solver checks (issue 4). The run of test case 5 to 0.6 s takes a few minutes on 2 cores,
+//! so it is `#[ignore]`d in CI; run it with
+//! `cargo test --release --test solver_3d -- --ignored --nocapture`.
+
+mod common;
+
+use sphysics::case::parse::ParseOptions;
+use sphysics::case::Case;
+use sphysics::io::indat::Indat;
+use sphysics::io::part::Particles;
+use sphysics::io::Dim;
+use sphysics::solver::run::{run, RunOptions};
+
+#[test]
+#[ignore = "several minutes: run with --ignored"]
+fn case5_runs_to_0_6_s_conserving_mass_and_losing_no_particle() {
+    let f = common::fixtures().join("sphysics3d_case5/Case5.txt");
+    let case = Case::read(
+        &f,
+        &ParseOptions {
+            dim: Dim::Three,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let dir = std::env::temp_dir().join(format!("sphysics_case5_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let g = sphysics::gen::generate(&case).unwrap();
+    g.write(&dir).unwrap();
+    // A PART every 0.05 s.
+    let mut d = Indat::read(&dir.join("INDAT")).unwrap();
+    d.out = 0.05;
+    d.write(&dir.join("INDAT")).unwrap();
+    let nb = d.nb as usize;
+    let s = run(&RunOptions {
+        dir: dir.clone(),
+        tmax: Some(0.6),
+        ..Default::default()
+    })
+    .unwrap();
+    assert_eq!(s.lost, 0, "particles lost");
+    let ipart = &g.particles;
+    let reservoir: Vec<usize> = (nb..ipart.len()).filter(|&i| ipart.x[i] < 0.45).collect();
+    // Masses never change: every PART file's mass column equals IPART's, digit for digit.
+    let m0: f64 = Particles::read(&dir.join("IPART"), Some(Dim::Three))
+        .unwrap()
+        .m
+        .iter()
+        .sum();
+    let dt = sphysics::io::dt::Dt::read(&dir.join("DT")).unwrap();
+    println!("| t (s) | reservoir front x (m) | fluid Ek (J) | fluid Ep (J) |");
+    println!("|---|---|---|---|");
+    let mut reached = None;
+    let mut names: Vec<String> = (1..)
+        .map(|k| format!("PART_{k:04}"))
+        .take_while(|n| dir.join(n).exists())
+        .collect();
+    names.push("EPART".into());
+    assert!(names.len() >= 12, "{names:?}");
+    for (k, name) in names.iter().enumerate() {
+        let t = Particles::read(&dir.join(name), Some(Dim::Three)).unwrap();
+        let m: f64 = t.m.iter().sum();
+        assert_eq!(m, m0, "mass changed in {name}");
+        let mut xs: Vec<f64> = reservoir.iter().map(|&i| t.x[i]).collect();
+        xs.sort_by(f64::total_cmp);
+        let front = xs[((xs.len() - 1) as f64 * 0.995) as usize];
+        let (mut ek, mut ep) = (0.0, 0.0);
+        for i in nb..t.len() {
+            ek += 0.5 * t.m[i] * (t.u[i].powi(2) + t.v[i].powi(2) + t.w[i].powi(2));
+            ep += 9.81 * t.m[i] * t.z[i];
+        }
+        let time = dt.rows[k].time;
+        if reached.is_none() && front >= 0.9 {
+            reached = Some(time);
+        }
+        println!("| {time:.4} | {front:.4} | {ek:.3} | {ep:.3} |");
+    }
+    println!("front reaches the column (x = 0.9 m) at t ≈ {reached:?} s");
+    assert!(reached.is_some(), "the front never reached the column");
+    let _ = std::fs::remove_dir_all(&dir);
+}
