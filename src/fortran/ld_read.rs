@@ -326,46 +326,45 @@ impl LdReader {
         }
     }
 
-    /// Reads `names.len()` REALs from the next record(s) as REAL(4).
-    pub fn r4s(&mut self, names: &[&str]) -> Result<Vec<f32>> {
-        let fields: Vec<_> = names.iter().map(|n| (*n, Kind::Real)).collect();
+    /// One read statement of `names.len()` variables of one kind, each converted by `get`
+    /// (None for a null value, which is an error here).
+    fn read_all<T>(
+        &mut self,
+        names: &[&str],
+        kind: Kind,
+        get: impl Fn(&Item) -> Option<T>,
+    ) -> Result<Vec<T>> {
+        let fields: Vec<_> = names.iter().map(|n| (*n, kind)).collect();
         let items = self.read(&fields)?;
         items
             .iter()
             .zip(names)
-            .map(|(it, n)| match it.value {
-                Some(Value::Real(_)) => Ok(it.as_f32(0.0)),
-                _ => Err(self.null_error(n, it)),
-            })
+            .map(|(it, n)| get(it).ok_or_else(|| self.null_error(n, it)))
             .collect()
+    }
+
+    /// Reads `names.len()` REALs from the next record(s) as REAL(4).
+    pub fn r4s(&mut self, names: &[&str]) -> Result<Vec<f32>> {
+        self.read_all(names, Kind::Real, |it| match it.value {
+            Some(Value::Real(_)) => Some(it.as_f32(0.0)),
+            _ => None,
+        })
     }
 
     /// Reads `names.len()` REALs from the next record(s) in double precision.
     pub fn r8s(&mut self, names: &[&str]) -> Result<Vec<f64>> {
-        let fields: Vec<_> = names.iter().map(|n| (*n, Kind::Real)).collect();
-        let items = self.read(&fields)?;
-        items
-            .iter()
-            .zip(names)
-            .map(|(it, n)| match it.value {
-                Some(Value::Real(x)) => Ok(x),
-                _ => Err(self.null_error(n, it)),
-            })
-            .collect()
+        self.read_all(names, Kind::Real, |it| match it.value {
+            Some(Value::Real(x)) => Some(x),
+            _ => None,
+        })
     }
 
     /// Reads `names.len()` INTEGERs from the next record(s).
     pub fn ints(&mut self, names: &[&str]) -> Result<Vec<i64>> {
-        let fields: Vec<_> = names.iter().map(|n| (*n, Kind::Int)).collect();
-        let items = self.read(&fields)?;
-        items
-            .iter()
-            .zip(names)
-            .map(|(it, n)| match it.value {
-                Some(Value::Int(i)) => Ok(i),
-                _ => Err(self.null_error(n, it)),
-            })
-            .collect()
+        self.read_all(names, Kind::Int, |it| match it.value {
+            Some(Value::Int(i)) => Some(i),
+            _ => None,
+        })
     }
 
     /// Reads one CHARACTER value.

@@ -48,20 +48,8 @@ pub(crate) fn box_walls(b: &mut Builder, c: &Consts, g: &BoxGeometry, log: &mut 
     let k0_right = nint(n as f64 * dx * tb / dz);
     if c.bc == 1 {
         if g.periodic[0] == 0 {
-            log.push(format!(
-                " Left  wall (x = x1) starts at {:>12}",
-                b.len() + 1
-            ));
-            let pts: Vec<_> = (0..=l).map(|k| [0.0, 0.0, k as f64 * dz]).collect();
-            run(b, &pts, Pointers::Reverse);
-            log.push(format!(
-                " Right wall (x = x2) starts at {:>12}",
-                b.len() + 1
-            ));
-            let pts: Vec<_> = (k0_right..=l)
-                .map(|k| [n as f64 * dx, 0.0, k as f64 * dz])
-                .collect();
-            run(b, &pts, Pointers::Forward);
+            repulsive_left(b, l, dz, log);
+            repulsive_right(b, n as f64 * dx, k0_right, l, dz, log);
         }
         log.push(format!(" Bottom boundary starts at {:>20}", b.len() + 1));
         let pts: Vec<_> = (0..=n)
@@ -85,6 +73,26 @@ pub(crate) fn box_walls(b: &mut Builder, c: &Consts, g: &BoxGeometry, log: &mut 
     log.push(format!(" Bottom boundary starts at {:>20}", b.len() + 1));
     let inner_end = if g.periodic[0] == 1 { n } else { n - 1 };
     dbc_bottom(b, c, 1, inner_end, 0, n - 1, 0, tb);
+}
+
+/// Repulsive left wall `(0, k dz)`, k = 0..=l, normal +x.
+fn repulsive_left(b: &mut Builder, l: i64, dz: f64, log: &mut Vec<String>) {
+    log.push(format!(
+        " Left  wall (x = x1) starts at {:>12}",
+        b.len() + 1
+    ));
+    let pts: Vec<_> = (0..=l).map(|k| [0.0, 0.0, k as f64 * dz]).collect();
+    run(b, &pts, Pointers::Reverse);
+}
+
+/// Repulsive right wall `(x, k dz)`, k = k0..=l, normal −x.
+fn repulsive_right(b: &mut Builder, x: f64, k0: i64, l: i64, dz: f64, log: &mut Vec<String>) {
+    log.push(format!(
+        " Right wall (x = x2) starts at {:>12}",
+        b.len() + 1
+    ));
+    let pts: Vec<_> = (k0..=l).map(|k| [x, 0.0, k as f64 * dz]).collect();
+    run(b, &pts, Pointers::Forward);
 }
 
 fn dbc_vertical(b: &mut Builder, x_in: f64, x_out: f64, k0: i64, l: i64, dz: f64) {
@@ -192,21 +200,9 @@ pub(crate) fn beach_walls(
         let z_top = (n - n_start) as f64 * dx * tb;
         let k0 = nint(z_top / dz);
         if g.wavemaker_added == 0 {
-            log.push(format!(
-                " Left  wall (x = x1) starts at {:>12}",
-                b.len() + 1
-            ));
-            let pts: Vec<_> = (0..=l).map(|k| [0.0, 0.0, k as f64 * dz]).collect();
-            run(b, &pts, Pointers::Reverse);
+            repulsive_left(b, l, dz, log);
         }
-        log.push(format!(
-            " Right wall (x = x2) starts at {:>12}",
-            b.len() + 1
-        ));
-        let pts: Vec<_> = (k0..=l)
-            .map(|k| [n as f64 * dx, 0.0, k as f64 * dz])
-            .collect();
-        run(b, &pts, Pointers::Forward);
+        repulsive_right(b, n as f64 * dx, k0, l, dz, log);
         log.push(format!(" Bottom boundary starts at {:>20}", b.len() + 1));
         let pts: Vec<_> = (0..=n1).map(|i| [i as f64 * dx, 0.0, 0.0]).collect();
         run(b, &pts, Pointers::Forward);
