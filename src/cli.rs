@@ -56,15 +56,9 @@ pub enum Command {
         /// The case folder.
         #[arg(default_value = ".")]
         dir: PathBuf,
-        /// Worker threads (default: all cores). Results do not depend on it.
-        #[arg(long)]
-        threads: Option<usize>,
-        /// Override INDAT's end time tmax (s).
-        #[arg(long)]
-        tmax: Option<f64>,
-        /// Fix an SPHysics quirk: time-f64, beeman, morris-sound-speed, all (repeatable).
-        #[arg(long = "fix")]
-        fixes: Vec<String>,
+        /// Solver options.
+        #[command(flatten)]
+        solver: SolverArgs,
     },
     /// Generate a case file into DIR and run it (the CaseN_unix_gfortran.bat equivalent).
     Case {
@@ -76,15 +70,9 @@ pub enum Command {
         /// Which generator flow (2 or 3).
         #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
         dim: u8,
-        /// Worker threads (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
-        /// Override the end time (s).
-        #[arg(long)]
-        tmax: Option<f64>,
-        /// Fix an SPHysics quirk (repeatable).
-        #[arg(long = "fix")]
-        fixes: Vec<String>,
+        /// Solver options.
+        #[command(flatten)]
+        solver: SolverArgs,
     },
     /// The main job on the embedded default case: SPHysics 3D test case 5 (dam break against
     /// a square column, 29,814 particles, guide §4.6), generated and run to a short end time.
@@ -132,6 +120,21 @@ pub enum Command {
         #[arg(long)]
         time: Option<f64>,
     },
+}
+
+/// Options shared by the commands that run the solver.
+#[derive(Debug, clap::Args)]
+pub struct SolverArgs {
+    /// Worker threads (default: all cores). Results do not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Override INDAT's end time tmax (s).
+    #[arg(long)]
+    pub tmax: Option<f64>,
+    /// Fix an SPHysics quirk (repeatable): time-f64, beeman, morris-sound-speed, ideal-gas-te0,
+    /// step-time, all.
+    #[arg(long = "fix")]
+    pub fixes: Vec<String>,
 }
 
 /// The 3D floating-body type question (FORMATS.md §8.3 N1).
@@ -343,25 +346,18 @@ pub fn run(cli: Cli) -> Result<i32> {
             run_gen(dim, case_file.as_deref(), &output, fbtype)?;
             Ok(0)
         }
-        Command::Run {
-            dir,
-            threads,
-            tmax,
-            fixes,
-        } => {
-            run_solver(&dir, threads, tmax, &fixes)?;
+        Command::Run { dir, solver } => {
+            run_solver(&dir, solver.threads, solver.tmax, &solver.fixes)?;
             Ok(0)
         }
         Command::Case {
             case_file,
             output,
             dim,
-            threads,
-            tmax,
-            fixes,
+            solver,
         } => {
             run_gen(dim, Some(&case_file), &output, FbTypeArg::Auto)?;
-            run_solver(&output, threads, tmax, &fixes)?;
+            run_solver(&output, solver.threads, solver.tmax, &solver.fixes)?;
             Ok(0)
         }
         Command::Demo {
