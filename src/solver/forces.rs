@@ -79,7 +79,11 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
     eta2: f64,
 ) -> (f64, u64) {
     let n = s.len();
-    let pr: Vec<f64> = (0..n).map(|a| s.p[a] / (s.rho[a] * s.rho[a])).collect();
+    let pr: Vec<f64> =
+        s.p.par_iter()
+            .zip(&s.rho)
+            .map(|(p, r)| p / (r * r))
+            .collect();
     let tensile = k.tensile_w();
     let support2 = k.support2();
     let identity = SMatrix::<f64, D, D>::identity();
@@ -168,18 +172,34 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
     let mut visc_dt = 0.0f64;
     let pairs: u64 = rates.iter().map(|r| u64::from(r.pairs)).sum();
     let w0 = k.w0();
-    for (a, r) in rates.iter().enumerate() {
-        s.acc[a] = r.acc;
-        s.rdot[a] = r.rdot;
-        s.tedot[a] = r.tedot;
-        let mut xcor = pc.eps * r.ux;
-        if C::CODE == 1 && a >= nb {
-            let sum = r.shepard + w0 * s.m[a] / s.rho[a];
-            if sum >= 0.1 {
-                xcor /= sum;
+    let m_over_rho: Vec<f64> = if C::CODE == 1 {
+        s.m.iter().zip(&s.rho).map(|(m, r)| m / r).collect()
+    } else {
+        Vec::new()
+    };
+    let st_m_rho = |a: usize| m_over_rho[a];
+    let eps = pc.eps;
+    s.acc
+        .par_iter_mut()
+        .zip(s.rdot.par_iter_mut())
+        .zip(s.tedot.par_iter_mut())
+        .zip(s.xcor.par_iter_mut())
+        .zip(rates.par_iter())
+        .enumerate()
+        .for_each(|(a, ((((acc, rdot), tedot), xcor), r))| {
+            *acc = r.acc;
+            *rdot = r.rdot;
+            *tedot = r.tedot;
+            let mut xc = eps * r.ux;
+            if C::CODE == 1 && a >= nb {
+                let sum = r.shepard + w0 * st_m_rho(a);
+                if sum >= 0.1 {
+                    xc /= sum;
+                }
             }
-        }
-        s.xcor[a] = xcor;
+            *xcor = xc;
+        });
+    for r in &rates {
         if r.visc_dt > visc_dt {
             visc_dt = r.visc_dt;
         }

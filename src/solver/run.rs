@@ -14,6 +14,7 @@ use crate::io::part::Particles;
 use crate::io::restart::Restart;
 use crate::io::Dim;
 use nalgebra::{SMatrix, SVector};
+use rayon::prelude::*;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -483,7 +484,7 @@ impl<const D: usize> Sim<D> {
             || self
                 .s
                 .x
-                .iter()
+                .par_iter()
                 .zip(&self.nl_x0)
                 .any(|(x, x0)| (x - x0).norm_squared() > 0.25 * skin * skin);
         if stale {
