@@ -79,3 +79,79 @@ fn case5_runs_to_0_6_s_conserving_mass_and_losing_no_particle() {
     assert!(reached.is_some(), "the front never reached the column");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Front (99.5th percentile of fluid x) and kinetic energy per unit width.
+fn front_and_ke(t: &Particles, nb: usize, width: f64) -> (f64, f64) {
+    let mut xs: Vec<f64> = t.x[nb..].to_vec();
+    xs.sort_by(f64::total_cmp);
+    let front = xs[((xs.len() - 1) as f64 * 0.995) as usize];
+    let mut ke = 0.0;
+    for i in nb..t.len() {
+        let v2 = t.u[i].powi(2) + t.w[i].powi(2) + t.v.get(i).map_or(0.0, |v| v * v);
+        ke += 0.5 * t.m[i] * v2;
+    }
+    (front, ke / width)
+}
+
+#[test]
+#[ignore = "about 8 minutes on 2 cores: run with --ignored"]
+fn quasi_2d_3d_case1_follows_the_2d_fortran() {
+    // Case 1 extruded over 4 spacings in y with periodic y; the 3D h coefficient 0.7512 =
+    // 0.92·√(2/3) gives the 2D run's h (0.0390335 vs 0.0390323 m).
+    let f = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/quasi2d_case1_3d.txt");
+    let case = Case::read(
+        &f,
+        &ParseOptions {
+            dim: Dim::Three,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let dir = std::env::temp_dir().join(format!("sphysics_q2d_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let g = sphysics::gen::generate(&case).unwrap();
+    let nb3 = g.indat.nb as usize;
+    g.write(&dir).unwrap();
+    let s = run(&RunOptions {
+        dir: dir.clone(),
+        tmax: Some(1.05),
+        ..Default::default()
+    })
+    .unwrap();
+    assert_eq!(s.lost, 0);
+    let fortran = common::fixtures().join("sphysics2d/Case1/short");
+    let mut rows = Vec::new();
+    for name in ["PART_0001", "PART_0002", "PART_0005", "PART_0010"] {
+        let a = front_and_ke(
+            &Particles::read(&dir.join(name), Some(Dim::Three)).unwrap(),
+            nb3,
+            0.12,
+        );
+        let b = front_and_ke(
+            &Particles::read(&fortran.join(name), Some(Dim::Two)).unwrap(),
+            801,
+            1.0,
+        );
+        rows.push((name, a, b));
+    }
+    let ke_peak = rows.iter().map(|r| r.2 .1).fold(0.0, f64::max);
+    for (name, a, b) in &rows {
+        println!(
+            "{name}: front 3D {:.4} vs 2D Fortran {:.4} m; KE/width {:.1} vs {:.1} J/m",
+            a.0, b.0, a.1, b.1
+        );
+        assert!(
+            (a.0 - b.0).abs() <= 0.05 * b.0,
+            "{name}: front {} vs {}",
+            a.0,
+            b.0
+        );
+        assert!(
+            (a.1 - b.1).abs() <= 0.05 * ke_peak,
+            "{name}: KE {} vs {}",
+            a.1,
+            b.1
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -123,6 +123,10 @@ fn box_dbc_3d(b: &mut Builder, c: &Consts, g: &BoxGeometry, n: i64, l: i64, tb: 
     let m = nint(f64::from(g.l[1] as f32) / dy);
     let tt = f64::from(tan_r4(g.tita_deg));
     let bed = |x: f64, y: f64| x * tb + y * tt;
+    // Periodic in y (inferred; no 3D fixture): the inner layers stop one spacing short, as the
+    // case-5 bed already does in x, so that the boundary lattice repeats with period M·dy
+    // (SPHysics' period is max − min of the boundary y plus vnorm_mass·dy).
+    let m_inner = if g.periodic[1] == 1 { m - 1 } else { m };
     if g.periodic[1] == 0 {
         for y_wall in [0.0, m as f64 * dy] {
             let y_out = if y_wall == 0.0 {
@@ -150,7 +154,7 @@ fn box_dbc_3d(b: &mut Builder, c: &Consts, g: &BoxGeometry, n: i64, l: i64, tb: 
             if wall == 0 && g.no_left_wall == 1 {
                 continue;
             }
-            for j in 0..=m {
+            for j in 0..=m_inner {
                 for k in 0..=l {
                     b.boundary([x_wall, j as f64 * dy, k as f64 * dz]);
                 }
@@ -163,7 +167,7 @@ fn box_dbc_3d(b: &mut Builder, c: &Consts, g: &BoxGeometry, n: i64, l: i64, tb: 
         }
     }
     for i in 0..n {
-        for j in 0..=m {
+        for j in 0..=m_inner {
             let (x, y) = (i as f64 * dx, j as f64 * dy);
             b.boundary([x, y, bed(x, y)]);
         }
