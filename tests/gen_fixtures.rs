@@ -115,3 +115,36 @@ fn gen_3d_case5_is_byte_identical() {
     let diffs = compare(&dir.join("Case5.txt"), &dir, Dim::Three, &[30, 38, 46]);
     assert!(diffs.is_empty(), "{}", diffs.join("\n"));
 }
+
+#[test]
+fn degenerate_spacings_are_refused_with_a_located_error() {
+    let base = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("legacy_inputs/Case1.txt"),
+    )
+    .unwrap();
+    for (spacing, want) in [
+        (
+            "0.0,0.03",
+            "Spacing dx: expected a positive spacing, found 0",
+        ),
+        (
+            "0.03,-0.03",
+            "Spacing dz: expected a positive spacing, found -0.03",
+        ),
+        (
+            "1e-6,0.03",
+            "Spacing dx, dz: expected a spacing giving fewer than 2e8 particles",
+        ),
+    ] {
+        let text = base.replacen("0.03,0.03", spacing, 1);
+        let case = sphysics::case::parse::parse_case(
+            Path::new("Case1.txt"),
+            &text,
+            &ParseOptions::default(),
+        )
+        .unwrap();
+        let e = sphysics::gen::generate(&case).unwrap_err().to_string();
+        assert!(e.starts_with("Case1.txt:18: "), "{e}");
+        assert!(e.contains(want), "{e}");
+    }
+}

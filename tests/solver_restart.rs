@@ -181,3 +181,22 @@ fn ideal_gas_is_refused_in_compat_mode_and_has_pressure_with_the_te0_fix() {
     assert!((p - 4.0).abs() < 0.5, "mean p = {p}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_zero_smoothing_length_is_a_located_error() {
+    let dir = case1_early("h0");
+    let mut d = Indat::read(&dir.join("INDAT")).unwrap();
+    d.h = 0.0;
+    d.write(&dir.join("INDAT")).unwrap();
+    let e = run(&RunOptions {
+        dir: dir.clone(),
+        ..Default::default()
+    })
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.ends_with("INDAT:25: INDAT record 25 (h): expected a positive smoothing length, found 0"),
+        "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

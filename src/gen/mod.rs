@@ -204,8 +204,63 @@ pub(crate) fn tan_r4(deg: f64) -> f32 {
     (f64::from(deg as f32) * std::f64::consts::PI / 180.0).tan() as f32
 }
 
+/// The most particles the generator will place (SPHysicsgen's own limit is 300,000; we allow
+/// far more, but refuse sizes that could only come from a typing error).
+pub const MAX_PARTICLES: f64 = 2.0e8;
+
+/// Refuses spacings and extents that would make the generator loop forever or exhaust memory
+/// (a zero or negative spacing, a non-positive box, an absurd particle count).
+fn check_sizes(case: &Case) -> Result<()> {
+    let (Some(d), Some(l)) = (case.geometry.spacing(), case.geometry.extent()) else {
+        return Ok(());
+    };
+    let line = |q: &str| {
+        case.transcript
+            .iter()
+            .find(|a| a.question == q)
+            .map_or(0, |a| a.line)
+    };
+    let axes: &[usize] = if case.dim == Dim::Three {
+        &[0, 1, 2]
+    } else {
+        &[0, 2]
+    };
+    let names = ["dx", "dy", "dz"];
+    let lnames = ["LX", "LY", "LZ"];
+    let mut cells = 1.0f64;
+    for &a in axes {
+        if !(d[a] > 0.0 && d[a].is_finite()) {
+            return Err(Error::parse(
+                Location::new(&case.source, line("box.spacing")),
+                format!("Spacing {}", names[a]),
+                "a positive spacing",
+                d[a].to_string(),
+            ));
+        }
+        if !(l[a] > 0.0 && l[a].is_finite()) {
+            return Err(Error::parse(
+                Location::new(&case.source, line("box.dims")),
+                format!("Box dimension {}", lnames[a]),
+                "a positive length",
+                l[a].to_string(),
+            ));
+        }
+        cells *= l[a] / d[a] + 2.0;
+    }
+    if cells * 2.0 > MAX_PARTICLES {
+        return Err(Error::parse(
+            Location::new(&case.source, line("box.spacing")),
+            "Spacing dx, dz",
+            format!("a spacing giving fewer than {MAX_PARTICLES:e} particles"),
+            format!("about {:.3e} lattice points", cells * 2.0),
+        ));
+    }
+    Ok(())
+}
+
 /// Runs SPHysicsgen on a parsed case.
 pub fn generate(case: &Case) -> Result<Generated> {
+    check_sizes(case)?;
     let dim = case.dim;
     let (rho0, gamma) = if case.eos == 2 {
         (1.0f32, 1.4f32)

@@ -96,6 +96,14 @@ pub fn build<const D: usize>(
             ncell[k] = ((hi[k] - lo[k]) / cell) as usize + 1;
         }
     }
+    // A runaway particle (the grid follows the fluid upward, as SPHysics' Z+ extension) must
+    // not make the grid unbounded: cap the cell count; particles beyond the last cell share
+    // it, which keeps every pair (distances are still tested), only slower.
+    const MAX_CELLS: usize = 1 << 26;
+    while ncell.iter().product::<usize>() > MAX_CELLS {
+        let k = (0..D).max_by_key(|&k| ncell[k]).expect("D > 0");
+        ncell[k] = ncell[k].div_ceil(2);
+    }
     let index = |p: &SVector<f64, D>| -> [usize; D] {
         let mut c = [0usize; D];
         for k in 0..D {

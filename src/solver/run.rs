@@ -209,6 +209,14 @@ impl<const D: usize> Sim<D> {
         }
         let nb = d.nb as usize;
         let h = f64::from(d.h);
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(Error::parse(
+                Location::new(&file, 25),
+                "INDAT record 25 (h)",
+                "a positive smoothing length",
+                d.h.to_string(),
+            ));
+        }
         let rho0 = f64::from(d.rho0);
         let b = f64::from(d.b);
         let gamma = f64::from(d.gamma);
