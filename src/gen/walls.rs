@@ -59,16 +59,8 @@ pub(crate) fn box_walls(b: &mut Builder, c: &Consts, g: &BoxGeometry, log: &mut 
         return;
     }
     if g.periodic[0] == 0 {
-        log.push(format!(
-            " Left  wall (x = x1) starts at {:>12}",
-            b.len() + 1
-        ));
-        dbc_vertical(b, 0.0, -0.5 * dx, 0, l, dz);
-        log.push(format!(
-            " Right wall (x = x2) starts at {:>12}",
-            b.len() + 1
-        ));
-        dbc_vertical(b, n as f64 * dx, (n as f64 + 0.5) * dx, k0_right, l, dz);
+        dbc_left(b, dx, l, dz, log);
+        dbc_right(b, n, dx, k0_right, l, dz, log);
     }
     log.push(format!(" Bottom boundary starts at {:>20}", b.len() + 1));
     let inner_end = if g.periodic[0] == 1 { n } else { n - 1 };
@@ -93,6 +85,24 @@ fn repulsive_right(b: &mut Builder, x: f64, k0: i64, l: i64, dz: f64, log: &mut 
     ));
     let pts: Vec<_> = (k0..=l).map(|k| [x, 0.0, k as f64 * dz]).collect();
     run(b, &pts, Pointers::Forward);
+}
+
+/// DBC left wall: inner layer at x = 0, outer at −½dx.
+fn dbc_left(b: &mut Builder, dx: f64, l: i64, dz: f64, log: &mut Vec<String>) {
+    log.push(format!(
+        " Left  wall (x = x1) starts at {:>12}",
+        b.len() + 1
+    ));
+    dbc_vertical(b, 0.0, -0.5 * dx, 0, l, dz);
+}
+
+/// DBC right wall: inner layer at x, outer at x + ½dx, from row k0.
+fn dbc_right(b: &mut Builder, x: f64, dx: f64, k0: i64, l: i64, dz: f64, log: &mut Vec<String>) {
+    log.push(format!(
+        " Right wall (x = x2) starts at {:>12}",
+        b.len() + 1
+    ));
+    dbc_vertical(b, x, x + 0.5 * dx, k0, l, dz);
 }
 
 fn dbc_vertical(b: &mut Builder, x_in: f64, x_out: f64, k0: i64, l: i64, dz: f64) {
@@ -227,17 +237,9 @@ pub(crate) fn beach_walls(
         let z_top = (n - n1) as f64 * dx * tb;
         let k0 = nint(z_top / dz);
         if g.wavemaker_added == 0 {
-            log.push(format!(
-                " Left  wall (x = x1) starts at {:>12}",
-                b.len() + 1
-            ));
-            dbc_vertical(b, 0.0, -0.5 * dx, 0, l, dz);
+            dbc_left(b, dx, l, dz, log);
         }
-        log.push(format!(
-            " Right wall (x = x2) starts at {:>12}",
-            b.len() + 1
-        ));
-        dbc_vertical(b, n as f64 * dx, (n as f64 + 0.5) * dx, k0, l, dz);
+        dbc_right(b, n, dx, k0, l, dz, log);
         log.push(format!(" Bottom boundary starts at {:>20}", b.len() + 1));
         dbc_bottom(b, c, 1, n1 - 1, 0, n1 - 1, 0, 0.0);
         log.push(format!(
