@@ -96,13 +96,13 @@ fn dbc_left(b: &mut Builder, dx: f64, l: i64, dz: f64, log: &mut Vec<String>) {
     dbc_vertical(b, 0.0, -0.5 * dx, 0, l, dz);
 }
 
-/// DBC right wall: inner layer at x, outer at x + ½dx, from row k0.
-fn dbc_right(b: &mut Builder, x: f64, dx: f64, k0: i64, l: i64, dz: f64, log: &mut Vec<String>) {
+/// DBC right wall: inner layer at x = n·dx, outer at (n + ½)·dx, from row k0.
+fn dbc_right(b: &mut Builder, n: i64, dx: f64, k0: i64, l: i64, dz: f64, log: &mut Vec<String>) {
     log.push(format!(
         " Right wall (x = x2) starts at {:>12}",
         b.len() + 1
     ));
-    dbc_vertical(b, x, x + 0.5 * dx, k0, l, dz);
+    dbc_vertical(b, n as f64 * dx, (n as f64 + 0.5) * dx, k0, l, dz);
 }
 
 fn dbc_vertical(b: &mut Builder, x_in: f64, x_out: f64, k0: i64, l: i64, dz: f64) {
