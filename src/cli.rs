@@ -214,6 +214,16 @@ pub fn run_gen(dim: u8, case_file: Option<&Path>, output: &Path, fbtype: FbTypeA
 /// The embedded default case: SPHysics 3D test case 5 (`legacy_inputs/Case5_3D.txt`).
 pub const DEMO_CASE: &str = include_str!("../legacy_inputs/Case5_3D.txt");
 
+/// Sizes rayon's global pool (`--threads`); a second call fails harmlessly when the pool
+/// already exists.
+fn set_threads(threads: Option<usize>) {
+    if let Some(n) = threads {
+        let _ = rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global();
+    }
+}
+
 /// The `bench` subcommand.
 pub fn bench(case: &Path, steps: u64, threads: Option<usize>, dim: u8) -> Result<()> {
     use crate::solver::run::{run, RunOptions};
@@ -229,11 +239,7 @@ pub fn bench(case: &Path, steps: u64, threads: Option<usize>, dim: u8) -> Result
         crate::gen::generate(&c)?.write(&d)?;
         d
     };
-    if let Some(n) = threads {
-        let _ = rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build_global();
-    }
+    set_threads(threads);
     let cpu0 = cpu_seconds();
     let s = run(&RunOptions {
         dir: dir.clone(),
@@ -274,12 +280,7 @@ pub fn run_solver(
             message: m,
         })?;
     }
-    if let Some(n) = threads {
-        // A second call fails harmlessly when a pool already exists.
-        let _ = rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build_global();
-    }
+    set_threads(threads);
     let cpu0 = cpu_seconds();
     let s = run(&RunOptions {
         dir: dir.to_path_buf(),

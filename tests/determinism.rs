@@ -3,28 +3,13 @@
 
 mod common;
 
-use sphysics::case::parse::ParseOptions;
-use sphysics::case::Case;
 use sphysics::io::Dim;
 use sphysics::solver::run::{run, RunOptions};
 use std::path::{Path, PathBuf};
 
 fn run_with_threads(case_file: &Path, dim: Dim, tmax: f64, threads: usize) -> PathBuf {
-    let case = Case::read(
-        case_file,
-        &ParseOptions {
-            dim,
-            ..Default::default()
-        },
-    )
-    .unwrap();
-    let dir = std::env::temp_dir().join(format!(
-        "sphysics_det_{}_{}_{threads}",
-        std::process::id(),
-        case_file.file_stem().unwrap().to_string_lossy()
-    ));
-    let _ = std::fs::remove_dir_all(&dir);
-    sphysics::gen::generate(&case).unwrap().write(&dir).unwrap();
+    let stem = case_file.file_stem().unwrap().to_string_lossy();
+    let (_, dir) = common::generate_into(case_file, dim, &format!("det_{stem}_{threads}"));
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

@@ -4,8 +4,6 @@
 
 mod common;
 
-use sphysics::case::parse::ParseOptions;
-use sphysics::case::Case;
 use sphysics::io::indat::Indat;
 use sphysics::io::part::Particles;
 use sphysics::io::Dim;
@@ -15,18 +13,7 @@ use sphysics::solver::run::{run, RunOptions};
 #[ignore = "several minutes: run with --ignored"]
 fn case5_runs_to_0_6_s_conserving_mass_and_losing_no_particle() {
     let f = common::fixtures().join("sphysics3d_case5/Case5.txt");
-    let case = Case::read(
-        &f,
-        &ParseOptions {
-            dim: Dim::Three,
-            ..Default::default()
-        },
-    )
-    .unwrap();
-    let dir = std::env::temp_dir().join(format!("sphysics_case5_{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let g = sphysics::gen::generate(&case).unwrap();
-    g.write(&dir).unwrap();
+    let (g, dir) = common::generate_into(&f, Dim::Three, "case5");
     // A PART every 0.05 s.
     let mut d = Indat::read(&dir.join("INDAT")).unwrap();
     d.out = 0.05;
@@ -61,9 +48,8 @@ fn case5_runs_to_0_6_s_conserving_mass_and_losing_no_particle() {
         let t = Particles::read(&dir.join(name), Some(Dim::Three)).unwrap();
         let m: f64 = t.m.iter().sum();
         assert_eq!(m, m0, "mass changed in {name}");
-        let mut xs: Vec<f64> = reservoir.iter().map(|&i| t.x[i]).collect();
-        xs.sort_by(f64::total_cmp);
-        let front = xs[((xs.len() - 1) as f64 * 0.995) as usize];
+        let xs: Vec<f64> = reservoir.iter().map(|&i| t.x[i]).collect();
+        let front = common::front(&xs);
         let (mut ek, mut ep) = (0.0, 0.0);
         for i in nb..t.len() {
             ek += 0.5 * t.m[i] * (t.u[i].powi(2) + t.v[i].powi(2) + t.w[i].powi(2));
@@ -82,9 +68,7 @@ fn case5_runs_to_0_6_s_conserving_mass_and_losing_no_particle() {
 
 /// Front (99.5th percentile of fluid x) and kinetic energy per unit width.
 fn front_and_ke(t: &Particles, nb: usize, width: f64) -> (f64, f64) {
-    let mut xs: Vec<f64> = t.x[nb..].to_vec();
-    xs.sort_by(f64::total_cmp);
-    let front = xs[((xs.len() - 1) as f64 * 0.995) as usize];
+    let front = common::front(&t.x[nb..]);
     let mut ke = 0.0;
     for i in nb..t.len() {
         let v2 = t.u[i].powi(2) + t.w[i].powi(2) + t.v.get(i).map_or(0.0, |v| v * v);
@@ -99,19 +83,8 @@ fn quasi_2d_3d_case1_follows_the_2d_fortran() {
     // Case 1 extruded over 4 spacings in y with periodic y; the 3D h coefficient 0.7512 =
     // 0.92·√(2/3) gives the 2D run's h (0.0390335 vs 0.0390323 m).
     let f = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/quasi2d_case1_3d.txt");
-    let case = Case::read(
-        &f,
-        &ParseOptions {
-            dim: Dim::Three,
-            ..Default::default()
-        },
-    )
-    .unwrap();
-    let dir = std::env::temp_dir().join(format!("sphysics_q2d_{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let g = sphysics::gen::generate(&case).unwrap();
+    let (g, dir) = common::generate_into(&f, Dim::Three, "q2d");
     let nb3 = g.indat.nb as usize;
-    g.write(&dir).unwrap();
     let s = run(&RunOptions {
         dir: dir.clone(),
         tmax: Some(1.05),

@@ -5,10 +5,9 @@
 
 mod common;
 
-use sphysics::case::parse::ParseOptions;
-use sphysics::case::Case;
 use sphysics::io::dt::Dt;
 use sphysics::io::part::Particles;
+use sphysics::io::Dim;
 use sphysics::solver::run::{run, Fixes, RunOptions};
 use std::path::{Path, PathBuf};
 
@@ -17,12 +16,7 @@ const TOL_U: f64 = 2e-4;
 const TOL_RHO: f64 = 5e-3;
 
 fn generate(case_file: &Path, tag: &str) -> PathBuf {
-    let case = Case::read(case_file, &ParseOptions::default()).unwrap();
-    let g = sphysics::gen::generate(&case).unwrap();
-    let dir = std::env::temp_dir().join(format!("sphysics_solver_{}_{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    g.write(&dir).unwrap();
-    dir
+    common::generate_into(case_file, Dim::Two, &format!("solver_{tag}")).1
 }
 
 /// Runs `case_file` and compares with the Fortran's `reference` folder; returns problems.

@@ -2,8 +2,6 @@
 
 mod common;
 
-use sphysics::case::parse::ParseOptions;
-use sphysics::case::Case;
 use sphysics::io::dt::Dt;
 use sphysics::io::indat::Indat;
 use sphysics::io::restart::Restart;
@@ -12,11 +10,23 @@ use std::path::PathBuf;
 
 fn case1_early(tag: &str) -> PathBuf {
     let f = common::fixtures().join("sphysics2d/Case1/case/Case1_early.txt");
-    let case = Case::read(&f, &ParseOptions::default()).unwrap();
-    let dir = std::env::temp_dir().join(format!("sphysics_restart_{}_{tag}", std::process::id()));
+    common::generate_into(&f, sphysics::io::Dim::Two, &format!("restart_{tag}")).1
+}
+
+/// Generates case 1 early, edits its INDAT, runs it and returns the error the run must give.
+fn run_error_after(tag: &str, edit: impl Fn(&mut Indat)) -> String {
+    let dir = case1_early(tag);
+    let mut d = Indat::read(&dir.join("INDAT")).unwrap();
+    edit(&mut d);
+    d.write(&dir.join("INDAT")).unwrap();
+    let e = run(&RunOptions {
+        dir: dir.clone(),
+        ..Default::default()
+    })
+    .unwrap_err()
+    .to_string();
     let _ = std::fs::remove_dir_all(&dir);
-    sphysics::gen::generate(&case).unwrap().write(&dir).unwrap();
-    dir
+    e
 }
 
 #[test]
@@ -63,18 +73,8 @@ fn restart_mode_1_continues_from_the_last_part() {
 
 #[test]
 fn restart_without_a_restart_file_is_a_located_error() {
-    let dir = case1_early("r0");
-    let mut d = Indat::read(&dir.join("INDAT")).unwrap();
-    d.i_restart_run = 1;
-    d.write(&dir.join("INDAT")).unwrap();
-    let e = run(&RunOptions {
-        dir: dir.clone(),
-        ..Default::default()
-    })
-    .unwrap_err()
-    .to_string();
+    let e = run_error_after("r0", |d| d.i_restart_run = 1);
     assert!(e.contains("RESTART"), "{e}");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -144,7 +144,12 @@ fn ideal_gas_is_refused_in_compat_mode_and_has_pressure_with_the_te0_fix() {
         .unwrap();
     lines[k] = format!("2{}", &lines[k][1..]);
     let case_text = lines.join("\n") + "\n";
-    let case = sphysics::case::parse::parse_case(&f, &case_text, &ParseOptions::default()).unwrap();
+    let case = sphysics::case::parse::parse_case(
+        &f,
+        &case_text,
+        &sphysics::case::parse::ParseOptions::default(),
+    )
+    .unwrap();
     assert_eq!(case.eos, 2);
     assert_eq!(case.te0, 10.0);
     let dir = std::env::temp_dir().join(format!("sphysics_ideal_{}", std::process::id()));
@@ -184,19 +189,9 @@ fn ideal_gas_is_refused_in_compat_mode_and_has_pressure_with_the_te0_fix() {
 
 #[test]
 fn a_zero_smoothing_length_is_a_located_error() {
-    let dir = case1_early("h0");
-    let mut d = Indat::read(&dir.join("INDAT")).unwrap();
-    d.h = 0.0;
-    d.write(&dir.join("INDAT")).unwrap();
-    let e = run(&RunOptions {
-        dir: dir.clone(),
-        ..Default::default()
-    })
-    .unwrap_err()
-    .to_string();
+    let e = run_error_after("h0", |d| d.h = 0.0);
     assert!(
         e.ends_with("INDAT:25: INDAT record 25 (h): expected a positive smoothing length, found 0"),
         "{e}"
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -5,9 +5,8 @@
 
 mod common;
 
-use sphysics::case::parse::ParseOptions;
-use sphysics::case::Case;
 use sphysics::io::part::Particles;
+use sphysics::io::Dim;
 use sphysics::solver::run::{run, RunOptions};
 use std::path::Path;
 
@@ -19,9 +18,7 @@ struct Stats {
 }
 
 fn stats(t: &Particles, nb: usize) -> Stats {
-    let mut xs: Vec<f64> = t.x[nb..].to_vec();
-    xs.sort_by(f64::total_cmp);
-    let front = xs[((xs.len() - 1) as f64 * 0.995) as usize];
+    let front = common::front(&t.x[nb..]);
     let (mut ke, mut pe) = (0.0, 0.0);
     let xmax = t.x[..nb].iter().cloned().fold(f64::NEG_INFINITY, f64::max);
     let mut lost = Vec::new();
@@ -41,12 +38,8 @@ fn stats(t: &Particles, nb: usize) -> Stats {
 }
 
 fn compare_short(case_file: &Path, reference: &Path, tag: &str) -> Vec<String> {
-    let case = Case::read(case_file, &ParseOptions::default()).unwrap();
-    let dir = std::env::temp_dir().join(format!("sphysics_short_{}_{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let g = sphysics::gen::generate(&case).unwrap();
+    let (g, dir) = common::generate_into(case_file, Dim::Two, &format!("short_{tag}"));
     let nb = g.indat.nb as usize;
-    g.write(&dir).unwrap();
     if let Err(e) = run(&RunOptions {
         dir: dir.clone(),
         ..Default::default()

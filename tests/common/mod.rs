@@ -48,3 +48,29 @@ pub fn first_diff(a: &str, b: &str) -> String {
         b.split('\n').count()
     )
 }
+
+/// Parses `case_file` with the `dim` question flow and generates it into a fresh temporary
+/// folder named after `tag`; returns the generator's result and the folder.
+pub fn generate_into(
+    case_file: &Path,
+    dim: sphysics::io::Dim,
+    tag: &str,
+) -> (sphysics::gen::Generated, PathBuf) {
+    let opts = sphysics::case::parse::ParseOptions {
+        dim,
+        ..Default::default()
+    };
+    let case = sphysics::case::Case::read(case_file, &opts).unwrap_or_else(|e| panic!("{e}"));
+    let g = sphysics::gen::generate(&case).unwrap_or_else(|e| panic!("{e}"));
+    let dir = std::env::temp_dir().join(format!("sphysics_{tag}_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    g.write(&dir).unwrap();
+    (g, dir)
+}
+
+/// The fluid front: the 99.5th percentile of `xs`.
+pub fn front(xs: &[f64]) -> f64 {
+    let mut v = xs.to_vec();
+    v.sort_by(f64::total_cmp);
+    v[((v.len() - 1) as f64 * 0.995) as usize]
+}
