@@ -188,3 +188,22 @@ fn morris_is_refused_in_compat_mode_and_gets_a_sound_speed_with_the_fix() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn moving_boundaries_are_refused_rather_than_run_as_fixed_walls() {
+    // Case 2's gate (particles 932–996) moves at 1.5 m/s in the original; running it as a
+    // fixed wall would be silently wrong.
+    let root = common::fixtures().join("sphysics2d/Case2");
+    let dir = generate(&root.join("case/Case2_early.txt"), "Case2_gate");
+    let e = run(&RunOptions {
+        dir: dir.clone(),
+        ..Default::default()
+    })
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("INDAT:28") && e.contains("moving boundaries") && e.contains("932 to nb = 996"),
+        "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
