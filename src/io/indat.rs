@@ -12,7 +12,7 @@ use std::path::Path;
 macro_rules! indat {
     ($( $n:literal $field:ident : $kind:ident = $doc:literal ; )*) => {
         /// The 47 documented INDAT records, by their SPHysics names, plus any further records.
-        #[derive(Debug, Clone, PartialEq)]
+        #[derive(Debug, Clone, PartialEq, Default)]
         pub struct Indat {
             $(
                 #[doc = concat!("Record ", stringify!($n), ": ", $doc, " SPHysics: `", stringify!($field), "`.")]

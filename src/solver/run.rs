@@ -76,6 +76,9 @@ pub struct RunOptions {
     pub dir: PathBuf,
     /// Override INDAT's tmax.
     pub tmax: Option<f64>,
+    /// Also write each PART/DETPART/EPART as ParaView `.vtu` into this folder, with a `run.pvd`
+    /// collection of the PART and EPART frames (from the f64 state, at the frame's time).
+    pub vtu: Option<PathBuf>,
     /// Stop after this many steps (benchmarks); no EPART then unless the run ended.
     pub max_steps: Option<u64>,
     /// Quirk fixes.
@@ -307,6 +310,18 @@ impl<const D: usize> Sim<D> {
                 message: "repulsive (Monaghan) boundaries are not implemented in the solver \
                           yet; dynamic boundaries (iBC = 2) are"
                     .into(),
+            });
+        }
+        if d.nbf < d.nb {
+            return Err(Error::Unsupported {
+                location: Location::new(&file, 28),
+                message: format!(
+                    "moving boundaries (gates, paddles, wedges, floating bodies: particles \
+                     nbf + 1 = {} to nb = {}) are not implemented in the solver yet; only \
+                     fixed boundaries (nbf = nb) are",
+                    d.nbf + 1,
+                    d.nb
+                ),
             });
         }
         if d.i_riemann_solver != 0 {
@@ -853,7 +868,12 @@ struct Outputs {
     enabled: bool,
     dt: std::fs::File,
     energy: std::fs::File,
+    /// ParaView output.
+    vtu: Option<VtuOutput>,
 }
+
+/// ParaView output during a run: folder, particle kinds, and the (time, file) entries so far.
+type VtuOutput = (PathBuf, crate::post::kinds::Kinds, Vec<(f64, String)>);
 
 impl Outputs {
     fn open(dir: &Path, enabled: bool, append_dt: bool) -> Result<Self> {
@@ -881,6 +901,7 @@ impl Outputs {
             enabled,
             dt,
             energy,
+            vtu: None,
         };
         if enabled && !append_dt {
             o.write_dt_text(&format!("{HEADER}\n"))?;
@@ -919,11 +940,29 @@ impl Outputs {
             .map_err(|e| Error::io(&p, e))
     }
 
-    fn particles(&self, name: &str, t: &Particles) -> Result<()> {
+    fn particles(&mut self, name: &str, t: &Particles, time: f32) -> Result<()> {
         if !self.enabled {
             return Ok(());
         }
-        t.write(&self.dir.join(name))
+        t.write(&self.dir.join(name))?;
+        if let Some((dir, kinds, entries)) = &mut self.vtu {
+            let file = format!("{name}.vtu");
+            crate::post::vtu::write_vtu(&dir.join(&file), t, kinds, Some(f64::from(time)))?;
+            if !name.starts_with("DETPART") {
+                entries.push((f64::from(time), file));
+            }
+        }
+        Ok(())
+    }
+
+    /// Rewrites the `.pvd` collection of the frames written so far (`run.pvd`).
+    fn pvd(&self) -> Result<()> {
+        match &self.vtu {
+            Some((dir, _, entries)) if self.enabled => {
+                crate::post::vtu::write_pvd(&dir.join("run.pvd"), entries)
+            }
+            _ => Ok(()),
+        }
     }
 
     fn restart(&self, r: &Restart) -> Result<()> {
@@ -990,6 +1029,10 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
     }
     let append_dt = from_part.is_some() && matches!(d.i_restart_run, 1 | 3);
     let mut out = Outputs::open(dir, !opts.no_output, append_dt)?;
+    if let Some(v) = &opts.vtu {
+        std::fs::create_dir_all(v).map_err(|e| Error::io(v, e))?;
+        out.vtu = Some((v.clone(), crate::post::kinds::Kinds::read(dir)?, Vec::new()));
+    }
     let t_of = |t32: f32, t64: f64| {
         if opts.fixes.time_f64 {
             t64
@@ -1056,7 +1099,8 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
         if ipoute {
             ngrab += 1;
             let name = format!("PART_{ngrab:04}");
-            out.particles(&name, &sim.particles())?;
+            out.particles(&name, &sim.particles(), tnow)?;
+            out.pvd()?;
             if d.i_vort == 1 && out.enabled {
                 let v = crate::io::vort::Vort {
                     dim,
@@ -1094,7 +1138,7 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
         if d.t_sta_det <= tnow && tnow <= d.t_end_det && tdetail >= d.dtrec_det {
             tdetail = 0.0;
             ngrab_det += 1;
-            out.particles(&format!("DETPART_{ngrab_det:04}"), &sim.particles())?;
+            out.particles(&format!("DETPART_{ngrab_det:04}"), &sim.particles(), tnow)?;
             out.dt_row(tnow, sim.dt1, sim.dt2, sim.dt_new)?;
         }
     }
@@ -1103,12 +1147,13 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
     }
     let finished = opts.max_steps.is_none_or(|m| steps < m);
     if finished {
-        out.particles("EPART", &sim.particles())?;
         let tnow = if opts.fixes.time_f64 {
             time64 as f32
         } else {
             time
         };
+        out.particles("EPART", &sim.particles(), tnow)?;
+        out.pvd()?;
         out.dt_row(tnow, sim.dt1, sim.dt2, sim.dt_new)?;
         out.floating_restart()?;
     }
