@@ -103,6 +103,128 @@ pub enum Command {
         #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
         dim: u8,
     },
+    /// Compare two output folders (ours against the Fortran's, or two of ours): frames paired
+    /// by name with their DT times, per frame and field the max/mean/RMS absolute and relative
+    /// difference by particle kind and the worst particle, DT and ENERGY row by row, and the
+    /// derived quantities (front, energies, centre of mass, free surface). Exit status 0 when
+    /// within tolerance, 3 when outside, 1 when the folders cannot be compared (not the same
+    /// case: dimension, particle count, particle order).
+    Diff {
+        /// Folder A (e.g. ours).
+        a: PathBuf,
+        /// Folder B, the reference (e.g. the Fortran's).
+        b: PathBuf,
+        /// Tolerance file (TOML, one table per profile); default: compat/tolerances.toml as
+        /// shipped.
+        #[arg(long)]
+        tolerances: Option<PathBuf>,
+        /// Tolerance profile: step (early/mid runs), short (derived quantities), identical.
+        #[arg(long, default_value = "step")]
+        profile: String,
+        /// Override one tolerance, e.g. `--tol x=1e-5`, `--tol front_rel=0.02` (repeatable).
+        #[arg(long = "tol", value_name = "NAME=VALUE")]
+        tol: Vec<String>,
+        /// Print JSON instead of the table.
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        /// Print CSV (one row per frame, kind and field) instead of the table.
+        #[arg(long)]
+        csv: bool,
+    },
+    /// The compatibility suite: our generator and solver on every fixture case the original
+    /// Fortran ran, diffed against its files; prints one table (case × stage × quantity ×
+    /// worst difference × tolerance × verdict) and writes it as Markdown. Exit status 3 when
+    /// a row fails.
+    Compat {
+        /// The fixtures folder (the Fortran's files).
+        #[arg(default_value = "../shared/fixtures")]
+        fixtures: PathBuf,
+        /// Also run the short (0.3–1.05 s) runs: several minutes.
+        #[arg(long)]
+        full: bool,
+        /// Only cases whose name contains this (repeatable), e.g. `--only Case1 --only K1`.
+        #[arg(long)]
+        only: Vec<String>,
+        /// Markdown output.
+        #[arg(short, long, default_value = "compat/RESULTS.md")]
+        output: PathBuf,
+        /// Tolerance file (default: compat/tolerances.toml as shipped).
+        #[arg(long)]
+        tolerances: Option<PathBuf>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// Convert a run's frames (IPART, PART_nnnn, DETPART_nnnn, EPART) to ParaView `.vtu`
+    /// files (position, velocity, density, pressure, mass, particle kind, index) with a `.pvd`
+    /// time series (times from DT).
+    Vtu {
+        /// The run folder.
+        #[arg(default_value = ".")]
+        dir: PathBuf,
+        /// Output folder (default: DIR/vtu).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
+    /// Gauges: Shepard-normalised SPH interpolation of velocity, pressure and density of the
+    /// fluid at points, and the free-surface elevation, for every frame, as CSV.
+    Probe {
+        /// The run folder.
+        #[arg(default_value = ".")]
+        dir: PathBuf,
+        /// Gauge file: one gauge per line, `[name] x z` (2D) or `[name] x y z` (3D).
+        #[arg(long)]
+        points: Option<PathBuf>,
+        /// A line of gauges: `x0,y0,z0,x1,y1,z1,n` (y ignored in 2D).
+        #[arg(long, value_name = "X0,Y0,Z0,X1,Y1,Z1,N")]
+        line: Option<String>,
+        /// A plane of gauges: `ox,oy,oz,ux,uy,uz,vx,vy,vz,nu,nv` (origin and two edge
+        /// vectors).
+        #[arg(long, value_name = "O,U,V,NU,NV")]
+        plane: Option<String>,
+        /// Free-surface elevation at these horizontal positions: `x[,y]` (repeatable).
+        #[arg(long = "eta", value_name = "X[,Y]")]
+        eta: Vec<String>,
+        /// CSV output (default: DIR/probes.csv).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Also draw the time series as SVG plots beside the CSV.
+        #[arg(long)]
+        plot: bool,
+    },
+    /// The speed/accuracy trade: run a case in families that vary one thing (resolution,
+    /// kernel, integrator, density-filter cadence, kernel correction), measure CPU seconds and
+    /// the error against the finest run, and write a Markdown table, a Pareto plot and a
+    /// recommendation.
+    Tradeoff {
+        /// The Case file (default: the embedded 2D test case 1).
+        #[arg(long)]
+        case: Option<PathBuf>,
+        /// Which generator flow (2 or 3).
+        #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+        dim: u8,
+        /// End time of every run (s).
+        #[arg(long, default_value_t = 0.5)]
+        tmax: f64,
+        /// PART interval (s).
+        #[arg(long, default_value_t = 0.05)]
+        out: f64,
+        /// Resolutions, base first, finest last (the reference): e.g. `0.03,0.06,0.015`.
+        #[arg(long, value_delimiter = ',', default_values_t = [0.03, 0.06, 0.015])]
+        dx: Vec<f64>,
+        /// The bed probe: `x,y,z` (y ignored in 2D).
+        #[arg(long, value_delimiter = ',', default_values_t = [0.5, 0.0, 0.1])]
+        probe: Vec<f64>,
+        /// Markdown output; the plot is written beside it (`.svg`).
+        #[arg(short, long, default_value = "compat/TRADEOFF.md")]
+        output: PathBuf,
+        /// Only these families (resolution, kernel, integrator, filter, correction).
+        #[arg(long, value_delimiter = ',')]
+        only: Vec<String>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
     /// Convert a particle file (IPART / PART_nnnn / DETPART_nnnn / EPART) between the legacy
     /// text format and the binary (Fortran unformatted sequential) variant.
     Convert {
@@ -135,6 +257,10 @@ pub struct SolverArgs {
     /// step-time, all.
     #[arg(long = "fix")]
     pub fixes: Vec<String>,
+    /// Also write every frame as ParaView `.vtu` (with a `run.pvd` time series) into this
+    /// folder, relative to the case folder (`--vtu` alone: `vtu`).
+    #[arg(long, value_name = "DIR", num_args = 0..=1, default_missing_value = "vtu")]
+    pub vtu: Option<PathBuf>,
 }
 
 /// The 3D floating-body type question (FORMATS.md §8.3 N1).
@@ -271,6 +397,7 @@ pub fn run_solver(
     threads: Option<usize>,
     tmax: Option<f64>,
     fixes: &[String],
+    vtu: Option<&Path>,
 ) -> Result<()> {
     use crate::solver::run::{run, Fixes, RunOptions};
     let mut f = Fixes::default();
@@ -286,6 +413,7 @@ pub fn run_solver(
         dir: dir.to_path_buf(),
         tmax,
         fixes: f,
+        vtu: vtu.map(|v| dir.join(v)),
         verbose: false,
         progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
         ..Default::default()
@@ -321,6 +449,321 @@ pub fn cpu_seconds() -> f64 {
     (ut + st) / tick
 }
 
+/// The tolerance file shipped in `compat/`.
+pub const DEFAULT_TOLERANCES: &str = include_str!("../compat/tolerances.toml");
+
+/// Loads a tolerance profile from `file` (or the shipped one) and applies `NAME=VALUE`
+/// overrides (a PART field name, or a key of [`crate::post::diff::Tolerances`]).
+pub fn load_tolerances(
+    file: Option<&Path>,
+    profile: &str,
+    overrides: &[String],
+) -> Result<crate::post::diff::Tolerances> {
+    use crate::post::diff::ToleranceFile;
+    let (f, name) = match file {
+        Some(p) => (ToleranceFile::read(p)?, p.to_path_buf()),
+        None => {
+            let p = PathBuf::from("compat/tolerances.toml (built in)");
+            (ToleranceFile::parse(&p, DEFAULT_TOLERANCES)?, p)
+        }
+    };
+    let mut t = f.profile(&name, profile)?;
+    for o in overrides {
+        let bad = |why: &str| Error::Unsupported {
+            location: crate::Location::new("--tol", 0),
+            message: format!("--tol {o}: {why} (expected NAME=VALUE, e.g. x=1e-5)"),
+        };
+        let (k, v) = o.split_once('=').ok_or_else(|| bad("no '='"))?;
+        let v: f64 = v
+            .trim()
+            .parse()
+            .map_err(|_| bad("the value is not a number"))?;
+        let k = k.trim();
+        match k {
+            "time" => t.time = Some(v),
+            "dt_rel" => t.dt_rel = Some(v),
+            "energy_rel" => t.energy_rel = Some(v),
+            "front_rel" => t.front_rel = Some(v),
+            "kinetic_rel" => t.kinetic_rel = Some(v),
+            "potential_rel" => t.potential_rel = Some(v),
+            "centre" => t.centre = Some(v),
+            "surface" => t.surface = Some(v),
+            "x" | "y" | "z" | "u" | "v" | "w" | "rho" | "p" | "m" => {
+                t.fields.insert(k.to_string(), v);
+            }
+            _ => return Err(bad("unknown tolerance name")),
+        }
+    }
+    Ok(t)
+}
+
+fn run_compat(
+    fixtures: &Path,
+    full: bool,
+    only: Vec<String>,
+    output: &Path,
+    tolerances: Option<&Path>,
+) -> Result<i32> {
+    use crate::compat::{render, run_suite, Stage, SuiteOptions, Verdict};
+    use crate::post::diff::ToleranceFile;
+    let tol = match tolerances {
+        Some(p) => ToleranceFile::read(p)?,
+        None => ToleranceFile::parse(Path::new("compat/tolerances.toml"), DEFAULT_TOLERANCES)?,
+    };
+    let mut stages = vec![Stage::Gen, Stage::Early, Stage::Mid, Stage::Early35];
+    if full {
+        stages.push(Stage::Short);
+    }
+    let work = std::env::temp_dir().join(format!("sphysics_compat_{}", std::process::id()));
+    let t0 = std::time::Instant::now();
+    let rows = run_suite(
+        &SuiteOptions {
+            fixtures: fixtures.to_path_buf(),
+            stages,
+            only: only.clone(),
+            work: work.clone(),
+            tolerances: tol,
+        },
+        |what| eprintln!("compat: {what}"),
+    )?;
+    let _ = std::fs::remove_dir_all(&work);
+    let command = format!(
+        "sphysics compat {}{}{}",
+        fixtures.display(),
+        if full { " --full" } else { "" },
+        only.iter()
+            .map(|o| format!(" --only {o}"))
+            .collect::<String>()
+    );
+    let header = format!(
+        "# Compatibility with the original SPHysics (fixtures)\n\n\
+         Produced by `{command}` in {:.0} s ({} threads). Stages: gen = generator files byte for \
+         byte; early/mid/early35 = step-level runs, `step` profile of `compat/tolerances.toml`; \
+         short = 0.3–1.05 s runs, `short` profile (derived quantities){}. Worst difference = \
+         the largest over the stage's frames (lines differing for generator files).\n",
+        t0.elapsed().as_secs_f64(),
+        rayon::current_num_threads(),
+        if full {
+            ""
+        } else {
+            " — not run here, add --full"
+        }
+    );
+    let md = render(&rows, &header);
+    print!("{md}");
+    if let Some(dir) = output.parent() {
+        if !dir.as_os_str().is_empty() {
+            std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        }
+    }
+    std::fs::write(output, &md).map_err(|e| Error::io(output, e))?;
+    eprintln!("written: {}", output.display());
+    Ok(if rows.iter().any(|r| r.verdict == Verdict::Fail) {
+        3
+    } else {
+        0
+    })
+}
+
+fn numbers(flag: &str, text: &str, n: usize) -> Result<Vec<f64>> {
+    let v: std::result::Result<Vec<f64>, _> =
+        text.split(',').map(|t| t.trim().parse::<f64>()).collect();
+    match v {
+        Ok(v) if v.len() == n && v.iter().all(|x| x.is_finite()) => Ok(v),
+        _ => Err(Error::Unsupported {
+            location: crate::Location::new(flag, 0),
+            message: format!("{flag} {text}: expected {n} comma-separated numbers"),
+        }),
+    }
+}
+
+fn run_probe(
+    dir: &Path,
+    points: Option<PathBuf>,
+    line: Option<String>,
+    plane: Option<String>,
+    eta: &[String],
+    output: Option<PathBuf>,
+    plot: bool,
+) -> Result<i32> {
+    use crate::post::probe;
+    let mut gauges = Vec::new();
+    if let Some(p) = &points {
+        gauges.extend(probe::read_points(p)?);
+    }
+    if let Some(l) = &line {
+        let v = numbers("--line", l, 7)?;
+        let n = v[6];
+        if n < 1.0 || n.fract() != 0.0 {
+            return Err(Error::Unsupported {
+                location: crate::Location::new("--line", 0),
+                message: format!("--line {l}: the count N must be a positive whole number"),
+            });
+        }
+        gauges.extend(probe::line(
+            [v[0], v[1], v[2]],
+            [v[3], v[4], v[5]],
+            n as usize,
+        ));
+    }
+    if let Some(pl) = &plane {
+        let v = numbers("--plane", pl, 11)?;
+        let (nu, nv) = (v[9], v[10]);
+        if nu < 1.0 || nv < 1.0 || nu.fract() != 0.0 || nv.fract() != 0.0 {
+            return Err(Error::Unsupported {
+                location: crate::Location::new("--plane", 0),
+                message: format!("--plane {pl}: NU and NV must be positive whole numbers"),
+            });
+        }
+        gauges.extend(probe::plane(
+            [v[0], v[1], v[2]],
+            [v[3], v[4], v[5]],
+            [v[6], v[7], v[8]],
+            nu as usize,
+            nv as usize,
+        ));
+    }
+    let mut at = Vec::new();
+    for e in eta {
+        let v: Vec<&str> = e.split(',').collect();
+        let xy = numbers("--eta", e, v.len().clamp(1, 2))?;
+        at.push((xy[0], xy.get(1).copied().unwrap_or(0.0)));
+    }
+    if gauges.is_empty() && at.is_empty() {
+        return Err(Error::Unsupported {
+            location: crate::Location::new("probe", 0),
+            message: "no gauges: give --points FILE, --line, --plane or --eta".into(),
+        });
+    }
+    let table = probe::probe_run(dir, &gauges, &at)?;
+    let out = output.unwrap_or_else(|| dir.join("probes.csv"));
+    table.write_csv(&out)?;
+    eprintln!(
+        "{} frames × {} gauges written to {}",
+        table.rows.len(),
+        gauges.len() + at.len(),
+        out.display()
+    );
+    if plot {
+        let pd = out.parent().map(Path::to_path_buf).unwrap_or_default();
+        for p in table.write_plots(&pd)? {
+            eprintln!("plot: {}", p.display());
+        }
+    }
+    Ok(0)
+}
+
+/// The 2D test case 1 as shipped in `legacy_inputs/`.
+const CASE1_2D: &str = include_str!("../legacy_inputs/Case1.txt");
+
+#[allow(clippy::too_many_arguments)]
+fn run_tradeoff(
+    case: Option<&Path>,
+    dim: u8,
+    tmax: f64,
+    out: f64,
+    dxs: &[f64],
+    probe: &[f64],
+    output: &Path,
+    only: &[String],
+) -> Result<()> {
+    use crate::tradeoff::{families, read_case, report, run_variant, score, scratch};
+    let dim = if dim == 3 { Dim::Three } else { Dim::Two };
+    let work = std::env::temp_dir().join(format!("sphysics_tradeoff_{}", std::process::id()));
+    std::fs::create_dir_all(&work).map_err(|e| Error::io(&work, e))?;
+    let case_path = match case {
+        Some(p) => p.to_path_buf(),
+        None => {
+            let p = work.join("Case1.txt");
+            std::fs::write(&p, CASE1_2D).map_err(|e| Error::io(&p, e))?;
+            p
+        }
+    };
+    if probe.len() != 3 || dxs.is_empty() {
+        return Err(Error::Unsupported {
+            location: crate::Location::new("tradeoff", 0),
+            message: "--probe takes x,y,z and --dx at least one spacing".into(),
+        });
+    }
+    let base = read_case(&case_path, dim)?;
+    let mut variants = families(&base, dxs);
+    variants.retain(|v| only.is_empty() || only.iter().any(|o| o == v.family));
+    let reference_label = format!("dx = {}", dxs[dxs.len() - 1]);
+    // Runs that repeat the base case (every family has one) are run once.
+    let mut done: Vec<(String, crate::tradeoff::Outcome)> = Vec::new();
+    let mut outcomes = Vec::new();
+    let mut reference = None;
+    for v in &variants {
+        let key = format!("{:?}{:?}", v.case, v.fixes);
+        let o = match done.iter().find(|(k, _)| *k == key) {
+            Some((_, o)) => {
+                let mut o = o.clone();
+                o.family = v.family;
+                o.label = format!("{} (= base)", v.label);
+                o
+            }
+            None => {
+                eprintln!("tradeoff: {} / {} ...", v.family, v.label);
+                let dir = scratch(&work, v.family, &v.label);
+                let o = run_variant(v, &dir, tmax, out, [probe[0], probe[1], probe[2]])?;
+                let _ = std::fs::remove_dir_all(&dir);
+                eprintln!(
+                    "  {:.1} CPU s, {} steps, {} particles",
+                    o.cpu_s, o.steps, o.np
+                );
+                done.push((key, o.clone()));
+                o
+            }
+        };
+        if v.family == "resolution" && v.label == reference_label {
+            reference = Some(o.clone());
+        }
+        outcomes.push(o);
+    }
+    let Some(reference) = reference else {
+        return Err(Error::Unsupported {
+            location: crate::Location::new("tradeoff", 0),
+            message: "the resolution family (the reference) was not run".into(),
+        });
+    };
+    let p_scale = 1000.0 * f64::from(crate::gen::G) * base.h_swl;
+    score(&mut outcomes, &reference, 1000.0, p_scale);
+    let plot = output.with_extension("svg");
+    if let Some(dir) = output.parent() {
+        if !dir.as_os_str().is_empty() {
+            std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        }
+    }
+    let command = format!(
+        "sphysics tradeoff{} --dim {} --tmax {tmax} --out {out} --dx {} --probe {} -o {}",
+        case.map_or(String::new(), |c| format!(" --case {}", c.display())),
+        dim.n(),
+        dxs.iter()
+            .map(|d| d.to_string())
+            .collect::<Vec<_>>()
+            .join(","),
+        probe
+            .iter()
+            .map(|d| d.to_string())
+            .collect::<Vec<_>>()
+            .join(","),
+        output.display()
+    );
+    let title = format!(
+        "{} ({}D), to t = {tmax} s on {} threads",
+        case_path
+            .file_name()
+            .map_or(String::new(), |n| n.to_string_lossy().into_owned()),
+        dim.n(),
+        rayon::current_num_threads()
+    );
+    let md = report(&title, &command, &outcomes, &reference, &plot)?;
+    std::fs::write(output, &md).map_err(|e| Error::io(output, e))?;
+    print!("{md}");
+    let _ = std::fs::remove_dir_all(&work);
+    Ok(())
+}
+
 /// Runs a parsed command line; returns the process exit code.
 pub fn run(cli: Cli) -> Result<i32> {
     match cli.command {
@@ -338,6 +781,67 @@ pub fn run(cli: Cli) -> Result<i32> {
             }
             Ok(0)
         }
+        Command::Diff {
+            a,
+            b,
+            tolerances,
+            profile,
+            tol,
+            json,
+            csv,
+        } => {
+            let t = load_tolerances(tolerances.as_deref(), &profile, &tol)?;
+            let r = crate::post::diff::diff_dirs(&a, &b, &t)?;
+            if json {
+                println!("{}", r.to_json());
+            } else if csv {
+                print!("{}", r.to_csv());
+            } else {
+                print!("{}", r.to_table(&t));
+            }
+            Ok(if r.within(&t) { 0 } else { 3 })
+        }
+        Command::Compat {
+            fixtures,
+            full,
+            only,
+            output,
+            tolerances,
+            threads,
+        } => {
+            set_threads(threads);
+            run_compat(&fixtures, full, only, &output, tolerances.as_deref())
+        }
+        Command::Vtu { dir, output } => {
+            let out = output.unwrap_or_else(|| dir.join("vtu"));
+            let written = crate::post::vtu::convert_run(&dir, &out)?;
+            eprintln!("{} files written to {}", written.len(), out.display());
+            Ok(0)
+        }
+        Command::Probe {
+            dir,
+            points,
+            line,
+            plane,
+            eta,
+            output,
+            plot,
+        } => run_probe(&dir, points, line, plane, &eta, output, plot),
+        Command::Tradeoff {
+            case,
+            dim,
+            tmax,
+            out,
+            dx,
+            probe,
+            output,
+            only,
+            threads,
+        } => {
+            set_threads(threads);
+            run_tradeoff(case.as_deref(), dim, tmax, out, &dx, &probe, &output, &only)?;
+            Ok(0)
+        }
         Command::Gen {
             dim,
             case_file,
@@ -348,7 +852,13 @@ pub fn run(cli: Cli) -> Result<i32> {
             Ok(0)
         }
         Command::Run { dir, solver } => {
-            run_solver(&dir, solver.threads, solver.tmax, &solver.fixes)?;
+            run_solver(
+                &dir,
+                solver.threads,
+                solver.tmax,
+                &solver.fixes,
+                solver.vtu.as_deref(),
+            )?;
             Ok(0)
         }
         Command::Case {
@@ -358,7 +868,13 @@ pub fn run(cli: Cli) -> Result<i32> {
             solver,
         } => {
             run_gen(dim, Some(&case_file), &output, FbTypeArg::Auto)?;
-            run_solver(&output, solver.threads, solver.tmax, &solver.fixes)?;
+            run_solver(
+                &output,
+                solver.threads,
+                solver.tmax,
+                &solver.fixes,
+                solver.vtu.as_deref(),
+            )?;
             Ok(0)
         }
         Command::Demo {
@@ -370,7 +886,7 @@ pub fn run(cli: Cli) -> Result<i32> {
             let case = output.join("Case5_3D.txt");
             std::fs::write(&case, DEMO_CASE).map_err(|e| Error::io(&case, e))?;
             run_gen(3, Some(&case), &output, FbTypeArg::Auto)?;
-            run_solver(&output, threads, Some(tmax), &[])?;
+            run_solver(&output, threads, Some(tmax), &[], None)?;
             Ok(0)
         }
         Command::Bench {

@@ -19,11 +19,14 @@
 
 pub mod case;
 pub mod cli;
+pub mod compat;
 pub mod error;
 pub mod fortran;
 pub mod gen;
 pub mod info;
 pub mod io;
+pub mod post;
 pub mod solver;
+pub mod tradeoff;
 
 pub use error::{Error, Location, Result};

@@ -1,0 +1,446 @@
+//! The speed/accuracy trade, measured (`sphysics tradeoff`): one case run in families that
+//! each vary one thing — resolution, kernel, integrator, density-filter cadence, kernel
+//! correction — with each run's CPU seconds and its error against a reference run (the finest
+//! resolution with the base options), written as `compat/TRADEOFF.md` with a Pareto plot.
+//!
+//! Errors (all against the reference, at the PART times both runs have):
+//! - front: max |x_f − x_f,ref| / x_f,ref, x_f the 99.5th percentile of fluid x;
+//! - kinetic energy: max |Ek − Ek,ref| / max Ek,ref;
+//! - bed pressure: max |p − p_ref| / (ρ0 g h_SWL) at a probe near the bed (Shepard-normalised
+//!   interpolation of the fluid);
+//! - density: max |ρ − ρ_ref| / ρ0 at the same probe.
+//!
+//! The solver keeps its state in f64 only (positions are written in the legacy REAL(4) text),
+//! so there is no f32/f64 family.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use crate::case::parse::ParseOptions;
+use crate::case::{Case, Geometry, Initial};
+use crate::io::indat::Indat;
+use crate::io::part::Particles;
+use crate::io::Dim;
+use crate::post::diff::{front, kinetic};
+use crate::post::frames::{self, FrameKind};
+use crate::post::kinds::Kinds;
+use crate::post::plot::{write_svg, PlotSpec, Series, Style};
+use crate::post::probe::{interpolate, Gauge};
+use crate::solver::run::{run, Fixes, RunOptions};
+use crate::Result;
+
+/// One run of a family.
+#[derive(Debug, Clone)]
+pub struct Variant {
+    /// Family (`resolution`, `kernel`, ...).
+    pub family: &'static str,
+    /// What this run changes (`dx = 0.015`, `cubic`, ...).
+    pub label: String,
+    /// The case as run.
+    pub case: Case,
+    /// Quirk fixes (Beeman needs one).
+    pub fixes: Fixes,
+}
+
+/// A time series sampled at PART times: (time, value).
+pub type TimeSeries = Vec<(f64, f64)>;
+
+/// What one run gave.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// Family.
+    pub family: &'static str,
+    /// Label.
+    pub label: String,
+    /// Particles.
+    pub np: usize,
+    /// Steps.
+    pub steps: u64,
+    /// CPU seconds of the solver (all threads).
+    pub cpu_s: f64,
+    /// Particles lost.
+    pub lost: usize,
+    /// Front position per frame.
+    pub front: TimeSeries,
+    /// Fluid kinetic energy per frame.
+    pub kinetic: TimeSeries,
+    /// Probe pressure per frame.
+    pub pressure: TimeSeries,
+    /// Probe density per frame.
+    pub density: TimeSeries,
+    /// Errors against the reference (front, kinetic, pressure, density), once computed.
+    pub errors: Option<[f64; 4]>,
+}
+
+/// The largest difference between `ours` and `reference` at the times of `ours` that the
+/// reference spans, `reference` interpolated linearly in time, divided by `norm`. 0 when
+/// no time of `ours` falls in the reference's span.
+pub fn series_error(ours: &[(f64, f64)], reference: &[(f64, f64)], norm: f64) -> f64 {
+    let mut worst: f64 = 0.0;
+    for &(t, v) in ours {
+        let k = reference.partition_point(|&(tr, _)| tr < t);
+        let r = if k < reference.len() && (reference[k].0 - t).abs() < 1e-12 {
+            reference[k].1
+        } else if k == 0 || k == reference.len() {
+            continue;
+        } else {
+            let (t0, v0) = reference[k - 1];
+            let (t1, v1) = reference[k];
+            v0 + (v1 - v0) * (t - t0) / (t1 - t0)
+        };
+        worst = worst.max((v - r).abs());
+    }
+    worst / norm.abs().max(f64::MIN_POSITIVE)
+}
+
+/// Relative front error: max |x_f − x_f,ref| / x_f,ref over the common times.
+pub fn front_error(ours: &[(f64, f64)], reference: &[(f64, f64)]) -> f64 {
+    let rel: Vec<(f64, f64)> = ours
+        .iter()
+        .filter_map(|&(t, v)| {
+            let k = reference.partition_point(|&(tr, _)| tr < t - 1e-9);
+            reference
+                .get(k)
+                .filter(|r| (r.0 - t).abs() < 1e-6 && r.1 != 0.0)
+                .map(|r| (t, (v - r.1) / r.1))
+        })
+        .collect();
+    rel.iter().map(|r| r.1.abs()).fold(0.0, f64::max)
+}
+
+fn peak(s: &[(f64, f64)]) -> f64 {
+    s.iter().map(|v| v.1.abs()).fold(0.0, f64::max)
+}
+
+/// Runs one variant in `dir` to `tmax` with a PART every `out`, and reads its series.
+pub fn run_variant(
+    v: &Variant,
+    dir: &Path,
+    tmax: f64,
+    out: f64,
+    probe: [f64; 3],
+) -> Result<Outcome> {
+    let mut case = v.case.clone();
+    case.tmax = tmax;
+    case.out = out;
+    let g = crate::gen::generate(&case)?;
+    let _ = std::fs::remove_dir_all(dir);
+    g.write(dir)?;
+    let c0 = crate::cli::cpu_seconds();
+    let s = run(&RunOptions {
+        dir: dir.to_path_buf(),
+        fixes: v.fixes,
+        ..Default::default()
+    })?;
+    let cpu_s = crate::cli::cpu_seconds() - c0;
+    let d = Indat::read(&dir.join("INDAT"))?;
+    let kinds = Kinds::read(dir)?;
+    let dim = d.dim();
+    let gauge = [Gauge {
+        name: "bed".into(),
+        pos: probe,
+    }];
+    let mut o = Outcome {
+        family: v.family,
+        label: v.label.clone(),
+        np: s.np,
+        steps: s.steps,
+        cpu_s,
+        lost: s.lost,
+        front: Vec::new(),
+        kinetic: Vec::new(),
+        pressure: Vec::new(),
+        density: Vec::new(),
+        errors: None,
+    };
+    for f in frames::list(dir)? {
+        let (FrameKind::Part, Some(t)) = (f.kind, f.time) else {
+            continue;
+        };
+        let p = Particles::read(&f.path, Some(dim))?;
+        let fl = kinds.range(crate::post::kinds::Kind::Fluid);
+        o.front.push((t, front(&p, fl.clone())));
+        o.kinetic.push((t, kinetic(&p, fl)));
+        if let Some(Some(smp)) = interpolate(&p, &kinds, d.i_kernel, f64::from(d.h), &gauge).first()
+        {
+            o.pressure.push((t, smp.p));
+            o.density.push((t, smp.rho));
+        }
+    }
+    Ok(o)
+}
+
+/// Fills in each outcome's errors against `reference`.
+pub fn score(outcomes: &mut [Outcome], reference: &Outcome, rho0: f64, p_scale: f64) {
+    let ke = peak(&reference.kinetic);
+    for o in outcomes.iter_mut() {
+        o.errors = Some([
+            front_error(&o.front, &reference.front),
+            series_error(&o.kinetic, &reference.kinetic, ke),
+            series_error(&o.pressure, &reference.pressure, p_scale),
+            series_error(&o.density, &reference.density, rho0),
+        ]);
+    }
+}
+
+/// Case 1-like families around `base` (a 2D or 3D box case with one fill region whose lower
+/// corner sits one spacing off the walls): resolution `dxs` (the first is the base), the
+/// four kernels, the four integrators, filter off/30/10, kernel corrections.
+pub fn families(base: &Case, dxs: &[f64]) -> Vec<Variant> {
+    let mut out = Vec::new();
+    let mut push = |family: &'static str, label: String, case: Case, fixes: Fixes| {
+        out.push(Variant {
+            family,
+            label,
+            case,
+            fixes,
+        })
+    };
+    let base_dx = match &base.geometry {
+        Geometry::Box(b) => b.d[0],
+        _ => 0.0,
+    };
+    for &dx in dxs {
+        let mut c = base.clone();
+        if let Geometry::Box(b) = &mut c.geometry {
+            let ratio = dx / base_dx;
+            for (k, d) in b.d.iter_mut().enumerate() {
+                if *d > 0.0 && (k != 1 || c.dim == Dim::Three) {
+                    *d *= ratio;
+                }
+            }
+            if let Initial::Fill { regions, .. } = &mut b.initial {
+                for r in regions.iter_mut() {
+                    for k in 0..3 {
+                        // Keep the fluid one spacing off the walls at every resolution.
+                        if (r.min[k] - base_dx).abs() < 1e-9 {
+                            r.min[k] = dx;
+                        }
+                    }
+                }
+            }
+        }
+        push("resolution", format!("dx = {dx}"), c, Fixes::default());
+    }
+    for (k, name) in [
+        (1, "Gaussian"),
+        (2, "quadratic"),
+        (3, "cubic spline"),
+        (5, "Wendland"),
+    ] {
+        let mut c = base.clone();
+        c.kernel = k;
+        push("kernel", name.into(), c, Fixes::default());
+    }
+    for (a, name) in [
+        (1, "predictor-corrector"),
+        (2, "Verlet"),
+        (3, "symplectic"),
+        (4, "Beeman (--fix beeman)"),
+    ] {
+        let mut c = base.clone();
+        c.algorithm = a;
+        if a == 2 && c.ndt_verlet_perform <= 0 {
+            c.ndt_verlet_perform = 40;
+        }
+        let fixes = Fixes {
+            beeman: a == 4,
+            ..Default::default()
+        };
+        push("integrator", name.into(), c, fixes);
+    }
+    for (f, n, name) in [
+        (0, 0, "no filter"),
+        (2, 30, "MLS every 30"),
+        (2, 10, "MLS every 10"),
+    ] {
+        let mut c = base.clone();
+        c.density_filter = f;
+        c.ndt_filter_perform = n;
+        push("filter", name.into(), c, Fixes::default());
+    }
+    for (k, name) in [
+        (0, "none"),
+        (1, "kernel correction"),
+        (2, "gradient correction"),
+    ] {
+        let mut c = base.clone();
+        c.kernel_correction = k;
+        push("correction", name.into(), c, Fixes::default());
+    }
+    out
+}
+
+/// Reads a Case file.
+pub fn read_case(path: &Path, dim: Dim) -> Result<Case> {
+    Case::read(
+        path,
+        &ParseOptions {
+            dim,
+            ..Default::default()
+        },
+    )
+}
+
+/// The Markdown report and the Pareto plot (`plot` is written beside it).
+pub fn report(
+    title: &str,
+    command: &str,
+    outcomes: &[Outcome],
+    reference: &Outcome,
+    plot: &Path,
+) -> Result<String> {
+    let mut s = String::new();
+    let _ = writeln!(s, "## {title}\n");
+    let _ = writeln!(
+        s,
+        "Produced by `{command}`. Reference: {} ({} particles, {:.1} CPU s). Errors are the \
+         largest over the PART times (see the module documentation of `src/tradeoff.rs`).\n",
+        reference.label, reference.np, reference.cpu_s
+    );
+    let _ = writeln!(
+        s,
+        "| family | run | particles | steps | CPU s | front err | Ek err | bed p err | ρ err | lost |\n|---|---|---|---|---|---|---|---|---|---|"
+    );
+    for o in outcomes {
+        let e = o.errors.unwrap_or([f64::NAN; 4]);
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {:.1} | {:.2}% | {:.2}% | {:.2}% | {:.3}% | {} |",
+            o.family,
+            o.label,
+            o.np,
+            o.steps,
+            o.cpu_s,
+            100.0 * e[0],
+            100.0 * e[1],
+            100.0 * e[2],
+            100.0 * e[3],
+            o.lost
+        );
+    }
+    // Pareto plot: front error against CPU seconds, one series per family.
+    let mut series = Vec::new();
+    let mut fams: Vec<&str> = outcomes.iter().map(|o| o.family).collect();
+    fams.dedup();
+    for f in &fams {
+        let pts: Vec<(f64, f64)> = outcomes
+            .iter()
+            .filter(|o| o.family == *f && !std::ptr::eq(*o, reference))
+            .filter_map(|o| o.errors.map(|e| (o.cpu_s, e[0].max(1e-5))))
+            .collect();
+        series.push(Series::new(*f, pts, Style::Markers));
+    }
+    let front_pts: Vec<(f64, f64)> = pareto(
+        outcomes
+            .iter()
+            .filter_map(|o| o.errors.map(|e| (o.cpu_s, e[0].max(1e-5))))
+            .collect(),
+    );
+    series.push(Series::new("Pareto front", front_pts, Style::Dashed));
+    write_svg(
+        plot,
+        &PlotSpec {
+            title: format!("{title}: front error against cost"),
+            x_label: "CPU seconds".into(),
+            y_label: "front error (relative, floor 1e-5)".into(),
+            log_x: true,
+            log_y: true,
+        },
+        &series,
+    )?;
+    let _ = writeln!(
+        s,
+        "\n![Pareto plot]({})\n",
+        plot.file_name()
+            .map_or(String::new(), |n| n.to_string_lossy().into_owned())
+    );
+    let _ = writeln!(s, "What to use:\n");
+    for target in [0.005, 0.01, 0.02, 0.05] {
+        let best = outcomes
+            .iter()
+            .filter(|o| o.errors.is_some_and(|e| e[0] <= target) && o.lost <= reference.lost)
+            .min_by(|a, b| a.cpu_s.total_cmp(&b.cpu_s));
+        match best {
+            Some(b) => {
+                let e = b.errors.unwrap_or_default();
+                let _ = writeln!(
+                    s,
+                    "- for a front error ≤ {:.1}%: **{} ({})**, {:.1} CPU s ({:.1}× cheaper than the reference), kinetic-energy error {:.1}%, bed-pressure error {:.1}%.",
+                    100.0 * target,
+                    b.label,
+                    b.family,
+                    b.cpu_s,
+                    reference.cpu_s / b.cpu_s.max(1e-9),
+                    100.0 * e[1],
+                    100.0 * e[2]
+                );
+            }
+            None => {
+                let _ = writeln!(
+                    s,
+                    "- for a front error ≤ {:.1}%: only the reference itself.",
+                    100.0 * target
+                );
+            }
+        }
+    }
+    Ok(s)
+}
+
+/// The lower-left (Pareto) front of (cost, error) points, sorted by cost.
+pub fn pareto(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for p in pts {
+        if out.last().is_none_or(|l| p.1 < l.1) {
+            out.push(p);
+        }
+    }
+    out
+}
+
+/// Scratch folder for a variant.
+pub fn scratch(root: &Path, family: &str, label: &str) -> PathBuf {
+    let clean: String = format!("{family}_{label}")
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+        .collect();
+    root.join(clean)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn series_error_interpolates_the_reference() {
+        // Reference v = 2t sampled at 0, 1, 2; ours at 0.5 and 1.5 with offsets 0.1 and −0.3.
+        let r = [(0.0, 0.0), (1.0, 2.0), (2.0, 4.0)];
+        let o = [(0.5, 1.1), (1.5, 2.7), (3.0, 100.0)];
+        // |1.1 − 1| = 0.1, |2.7 − 3| = 0.3; t = 3 is outside the reference's span.
+        assert!((series_error(&o, &r, 2.0) - 0.15).abs() < 1e-12);
+        assert_eq!(series_error(&[(5.0, 1.0)], &r, 1.0), 0.0);
+        // Exact times use the sample itself.
+        assert!((series_error(&[(1.0, 2.5)], &r, 1.0) - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn front_error_is_relative_at_common_times() {
+        let r = [(0.1, 1.0), (0.2, 2.0)];
+        let o = [(0.1, 1.01), (0.2, 1.9), (0.3, 9.0)];
+        assert!((front_error(&o, &r) - 0.05).abs() < 1e-12);
+    }
+
+    #[test]
+    fn pareto_keeps_the_lower_left_front() {
+        let p = pareto(vec![
+            (1.0, 0.5),
+            (2.0, 0.6),
+            (3.0, 0.1),
+            (0.5, 0.9),
+            (4.0, 0.1),
+        ]);
+        assert_eq!(p, vec![(0.5, 0.9), (1.0, 0.5), (3.0, 0.1)]);
+    }
+}
