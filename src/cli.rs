@@ -114,8 +114,8 @@ pub enum Command {
         a: PathBuf,
         /// Folder B, the reference (e.g. the Fortran's).
         b: PathBuf,
-        /// Tolerance file (TOML, one table per profile); default: compat/tolerances.toml as
-        /// shipped.
+        /// Tolerance file (TOML, one table per profile); default: compat/tolerances.toml in
+        /// the current folder, else the copy built in.
         #[arg(long)]
         tolerances: Option<PathBuf>,
         /// Tolerance profile: step (early/mid runs), short (derived quantities), identical.
@@ -209,7 +209,8 @@ pub enum Command {
         /// PART interval (s).
         #[arg(long, default_value_t = 0.05)]
         out: f64,
-        /// Resolutions, base first, finest last (the reference): e.g. `0.03,0.06,0.015`.
+        /// Resolutions; the last one is the reference (make it the finest). The other
+        /// families run at the case file's own spacing.
         #[arg(long, value_delimiter = ',', default_values_t = [0.03, 0.06, 0.015])]
         dx: Vec<f64>,
         /// The bed probe: `x,y,z` (y ignored in 2D).
@@ -218,6 +219,9 @@ pub enum Command {
         /// Markdown output; the plot is written beside it (`.svg`).
         #[arg(short, long, default_value = "compat/TRADEOFF.md")]
         output: PathBuf,
+        /// Track the front on the fluid particles that start at x < this (case 5: 0.45).
+        #[arg(long)]
+        front_from: Option<f64>,
         /// Only these families (resolution, kernel, integrator, filter, correction).
         #[arg(long, value_delimiter = ',')]
         only: Vec<String>,
@@ -460,6 +464,9 @@ pub fn load_tolerances(
     overrides: &[String],
 ) -> Result<crate::post::diff::Tolerances> {
     use crate::post::diff::ToleranceFile;
+    // The given file, else compat/tolerances.toml in the current folder, else the shipped copy.
+    let local = Path::new("compat/tolerances.toml");
+    let file = file.or(local.exists().then_some(local));
     let (f, name) = match file {
         Some(p) => (ToleranceFile::read(p)?, p.to_path_buf()),
         None => {
@@ -664,6 +671,7 @@ fn run_tradeoff(
     out: f64,
     dxs: &[f64],
     probe: &[f64],
+    front_from: Option<f64>,
     output: &Path,
     only: &[String],
 ) -> Result<()> {
@@ -705,7 +713,14 @@ fn run_tradeoff(
             None => {
                 eprintln!("tradeoff: {} / {} ...", v.family, v.label);
                 let dir = scratch(&work, v.family, &v.label);
-                let o = run_variant(v, &dir, tmax, out, [probe[0], probe[1], probe[2]])?;
+                let o = run_variant(
+                    v,
+                    &dir,
+                    tmax,
+                    out,
+                    [probe[0], probe[1], probe[2]],
+                    front_from,
+                )?;
                 let _ = std::fs::remove_dir_all(&dir);
                 eprintln!(
                     "  {:.1} CPU s, {} steps, {} particles",
@@ -735,7 +750,7 @@ fn run_tradeoff(
         }
     }
     let command = format!(
-        "sphysics tradeoff{} --dim {} --tmax {tmax} --out {out} --dx {} --probe {} -o {}",
+        "sphysics tradeoff{} --dim {} --tmax {tmax} --out {out} --dx {} --probe {}{} -o {}",
         case.map_or(String::new(), |c| format!(" --case {}", c.display())),
         dim.n(),
         dxs.iter()
@@ -747,6 +762,7 @@ fn run_tradeoff(
             .map(|d| d.to_string())
             .collect::<Vec<_>>()
             .join(","),
+        front_from.map_or(String::new(), |x| format!(" --front-from {x}")),
         output.display()
     );
     let title = format!(
@@ -835,11 +851,22 @@ pub fn run(cli: Cli) -> Result<i32> {
             dx,
             probe,
             output,
+            front_from,
             only,
             threads,
         } => {
             set_threads(threads);
-            run_tradeoff(case.as_deref(), dim, tmax, out, &dx, &probe, &output, &only)?;
+            run_tradeoff(
+                case.as_deref(),
+                dim,
+                tmax,
+                out,
+                &dx,
+                &probe,
+                front_from,
+                &output,
+                &only,
+            )?;
             Ok(0)
         }
         Command::Gen {

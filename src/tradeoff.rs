@@ -21,7 +21,7 @@ use crate::case::{Case, Geometry, Initial};
 use crate::io::indat::Indat;
 use crate::io::part::Particles;
 use crate::io::Dim;
-use crate::post::diff::{front, kinetic};
+use crate::post::diff::kinetic;
 use crate::post::frames::{self, FrameKind};
 use crate::post::kinds::Kinds;
 use crate::post::plot::{write_svg, PlotSpec, Series, Style};
@@ -76,36 +76,40 @@ pub struct Outcome {
 /// reference spans, `reference` interpolated linearly in time, divided by `norm`. 0 when
 /// no time of `ours` falls in the reference's span.
 pub fn series_error(ours: &[(f64, f64)], reference: &[(f64, f64)], norm: f64) -> f64 {
-    let mut worst: f64 = 0.0;
-    for &(t, v) in ours {
-        let k = reference.partition_point(|&(tr, _)| tr < t);
-        let r = if k < reference.len() && (reference[k].0 - t).abs() < 1e-12 {
-            reference[k].1
-        } else if k == 0 || k == reference.len() {
-            continue;
-        } else {
-            let (t0, v0) = reference[k - 1];
-            let (t1, v1) = reference[k];
-            v0 + (v1 - v0) * (t - t0) / (t1 - t0)
-        };
-        worst = worst.max((v - r).abs());
-    }
+    let worst = ours
+        .iter()
+        .filter_map(|&(t, v)| at_time(reference, t).map(|r| (v - r).abs()))
+        .fold(0.0, f64::max);
     worst / norm.abs().max(f64::MIN_POSITIVE)
 }
 
-/// Relative front error: max |x_f − x_f,ref| / x_f,ref over the common times.
+/// Relative front error: max |x_f − x_f,ref| / x_f,ref at the times of `ours` that the
+/// reference spans (the reference interpolated linearly in time: runs at other resolutions
+/// write their PARTs at slightly different times).
 pub fn front_error(ours: &[(f64, f64)], reference: &[(f64, f64)]) -> f64 {
-    let rel: Vec<(f64, f64)> = ours
-        .iter()
-        .filter_map(|&(t, v)| {
-            let k = reference.partition_point(|&(tr, _)| tr < t - 1e-9);
-            reference
-                .get(k)
-                .filter(|r| (r.0 - t).abs() < 1e-6 && r.1 != 0.0)
-                .map(|r| (t, (v - r.1) / r.1))
-        })
-        .collect();
-    rel.iter().map(|r| r.1.abs()).fold(0.0, f64::max)
+    let mut worst: f64 = 0.0;
+    for &(t, v) in ours {
+        if let Some(r) = at_time(reference, t) {
+            if r != 0.0 {
+                worst = worst.max(((v - r) / r).abs());
+            }
+        }
+    }
+    worst
+}
+
+/// `s` at time `t`, linearly interpolated; None outside its span.
+fn at_time(s: &[(f64, f64)], t: f64) -> Option<f64> {
+    let k = s.partition_point(|&(tr, _)| tr < t);
+    if k < s.len() && (s[k].0 - t).abs() < 1e-12 {
+        return Some(s[k].1);
+    }
+    if k == 0 || k == s.len() {
+        return None;
+    }
+    let (t0, v0) = s[k - 1];
+    let (t1, v1) = s[k];
+    Some(v0 + (v1 - v0) * (t - t0) / (t1 - t0))
 }
 
 fn peak(s: &[(f64, f64)]) -> f64 {
@@ -113,12 +117,16 @@ fn peak(s: &[(f64, f64)]) -> f64 {
 }
 
 /// Runs one variant in `dir` to `tmax` with a PART every `out`, and reads its series.
+///
+/// The front is taken over the fluid particles that start at x < `front_from` when given
+/// (case 5's wet bed would otherwise pin the 99.5th percentile at the far end).
 pub fn run_variant(
     v: &Variant,
     dir: &Path,
     tmax: f64,
     out: f64,
     probe: [f64; 3],
+    front_from: Option<f64>,
 ) -> Result<Outcome> {
     let mut case = v.case.clone();
     case.tmax = tmax;
@@ -153,14 +161,24 @@ pub fn run_variant(
         density: Vec::new(),
         errors: None,
     };
+    let fl = kinds.range(crate::post::kinds::Kind::Fluid);
+    let tracked: Vec<usize> = fl
+        .clone()
+        .filter(|&i| front_from.is_none_or(|x0| g.particles.x[i] < x0))
+        .collect();
     for f in frames::list(dir)? {
         let (FrameKind::Part, Some(t)) = (f.kind, f.time) else {
             continue;
         };
         let p = Particles::read(&f.path, Some(dim))?;
-        let fl = kinds.range(crate::post::kinds::Kind::Fluid);
-        o.front.push((t, front(&p, fl.clone())));
-        o.kinetic.push((t, kinetic(&p, fl)));
+        let mut xs: Vec<f64> = tracked.iter().map(|&i| p.x[i]).collect();
+        xs.sort_by(f64::total_cmp);
+        let xf = xs
+            .get(((xs.len().max(1) - 1) as f64 * 0.995) as usize)
+            .copied()
+            .unwrap_or(0.0);
+        o.front.push((t, xf));
+        o.kinetic.push((t, kinetic(&p, fl.clone())));
         if let Some(Some(smp)) = interpolate(&p, &kinds, d.i_kernel, f64::from(d.h), &gauge).first()
         {
             o.pressure.push((t, smp.p));
@@ -209,12 +227,22 @@ pub fn families(base: &Case, dxs: &[f64]) -> Vec<Variant> {
                     *d *= ratio;
                 }
             }
+            let l = b.l;
             if let Initial::Fill { regions, .. } = &mut b.initial {
                 for r in regions.iter_mut() {
-                    for k in 0..3 {
-                        // Keep the fluid one spacing off the walls at every resolution.
+                    for (k, &lk) in l.iter().enumerate() {
+                        let thin = r.max[k] - r.min[k] < base_dx - 1e-9;
+                        let width = r.max[k] - r.min[k];
+                        // Keep the fluid one spacing off the walls at every resolution...
                         if (r.min[k] - base_dx).abs() < 1e-9 {
                             r.min[k] = dx;
+                        }
+                        if (r.max[k] - (lk - base_dx)).abs() < 1e-9 {
+                            r.max[k] = lk - dx;
+                        }
+                        // ...and a layer thinner than a spacing (case 5's wet bed) one layer.
+                        if thin {
+                            r.max[k] = r.min[k] + width;
                         }
                     }
                 }
@@ -426,10 +454,17 @@ mod tests {
     }
 
     #[test]
-    fn front_error_is_relative_at_common_times() {
+    fn front_error_is_relative_to_the_interpolated_reference() {
         let r = [(0.1, 1.0), (0.2, 2.0)];
         let o = [(0.1, 1.01), (0.2, 1.9), (0.3, 9.0)];
         assert!((front_error(&o, &r) - 0.05).abs() < 1e-12);
+        // Times between the reference's: at 0.15 the reference is 1.5; 1.56 is 4% ahead.
+        let o = [(0.1004, 1.0004), (0.15, 1.56)];
+        assert!(
+            (front_error(&o, &r) - 0.04).abs() < 1e-9,
+            "{}",
+            front_error(&o, &r)
+        );
     }
 
     #[test]

@@ -164,3 +164,46 @@ fn folders_of_different_cases_are_refused() {
     );
     let _ = std::fs::remove_dir_all(copy.parent().unwrap());
 }
+
+#[test]
+fn three_d_runs_are_compared_field_by_field() {
+    // Two steps of the 3D tank, and a copy with one particle's y moved by 2 mm.
+    let case = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tank_3d.txt");
+    let (_, dir) = common::generate_into(&case, Dim::Three, "diff3d");
+    let mut d = sphysics::io::indat::Indat::read(&dir.join("INDAT")).unwrap();
+    d.out = 0.0002;
+    d.write(&dir.join("INDAT")).unwrap();
+    sphysics::solver::run::run(&sphysics::solver::run::RunOptions {
+        dir: dir.clone(),
+        tmax: Some(0.0004),
+        ..Default::default()
+    })
+    .unwrap();
+    let copy = dir.with_extension("copy");
+    let _ = std::fs::remove_dir_all(&copy);
+    std::fs::create_dir_all(&copy).unwrap();
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let p = e.unwrap().path();
+        std::fs::copy(&p, copy.join(p.file_name().unwrap())).unwrap();
+    }
+    let mut p = Particles::read(&copy.join("EPART"), Some(Dim::Three)).unwrap();
+    let i = p.len() - 1;
+    p.y[i] += 2e-3;
+    p.write(&copy.join("EPART")).unwrap();
+    let (code, out, _) = sphysics(&[&copy, &dir]);
+    assert_eq!(code, 3, "{out}");
+    assert!(out.contains("3D") && out.contains("EPART y:"), "{out}");
+    let r = diff_dirs(&copy, &dir, &Tolerances::default()).unwrap();
+    let e = r.frames.iter().find(|f| f.name == "EPART").unwrap();
+    let y = e
+        .fields
+        .iter()
+        .find(|s| s.field == "y" && s.kind == "fluid")
+        .unwrap();
+    assert_eq!(y.worst, i + 1);
+    assert!((y.max_abs - 2e-3).abs() < 1e-8, "{y:?}");
+    let (code, _, _) = sphysics(&[&dir, &dir]);
+    assert_eq!(code, 0);
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&copy);
+}

@@ -297,3 +297,64 @@ fn tank_3d_converts_and_reads_back_with_meshio() {
     check_run(&dir, Dim::Three, 2, false);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn run_with_vtu_writes_the_frames_during_the_run() {
+    // `sphysics run --vtu`: the .vtu files come from the f64 state at each PART/EPART, so they
+    // agree with the PART text to its 8 significant digits, and run.pvd lists them with DT's
+    // times.
+    let case = manifest().join("legacy_inputs/Case1.txt");
+    let (_, dir) = common::generate_into(&case, Dim::Two, "vtu_during_run");
+    let mut d = Indat::read(&dir.join("INDAT")).unwrap();
+    d.out = 0.0005;
+    d.write(&dir.join("INDAT")).unwrap();
+    run(&RunOptions {
+        dir: dir.clone(),
+        tmax: Some(0.0015),
+        vtu: Some(dir.join("vtu")),
+        ..Default::default()
+    })
+    .unwrap();
+    let pvd = pvd_entries(&dir.join("vtu/run.pvd"));
+    let frames: Vec<FrameFile> = frames::list(&dir)
+        .unwrap()
+        .into_iter()
+        .filter(|f| f.kind != FrameKind::Detail)
+        .collect();
+    assert!(frames.len() >= 3, "{frames:?}");
+    let want: Vec<(f64, String)> = frames
+        .iter()
+        .map(|f| (f.time.unwrap(), format!("{}.vtu", f.name)))
+        .collect();
+    assert_eq!(pvd, want);
+    if !meshio_available() {
+        return;
+    }
+    let files: Vec<PathBuf> = frames
+        .iter()
+        .map(|f| dir.join("vtu").join(format!("{}.vtu", f.name)))
+        .collect();
+    let m = read_with_python(&files);
+    for (f, path) in frames.iter().zip(&files) {
+        let p = Particles::read(&f.path, Some(Dim::Two)).unwrap();
+        let v = &m[path.to_string_lossy().as_ref()];
+        let pts: Vec<f64> = values(&v["points"]);
+        let rho: Vec<f64> = values(&v["point_data"]["density"]);
+        for i in 0..p.len() {
+            let close = |a: f64, b: f64| (a - b).abs() <= 6e-8 * b.abs().max(1e-30);
+            assert!(
+                close(pts[3 * i], p.x[i]) && close(pts[3 * i + 2], p.z[i]),
+                "{} {i}",
+                f.name
+            );
+            assert!(
+                close(rho[i], p.rho[i]),
+                "{} {i}: {} vs {}",
+                f.name,
+                rho[i],
+                p.rho[i]
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,92 @@
+//! The compat suite's cheap part (issue 6): generator files and the early runs of case 1 and
+//! the option matrix's control, diffed against the Fortran's, every row within tolerance;
+//! cases the solver cannot run are listed with their reason, not dropped. The whole suite is
+//! `sphysics compat ../shared/fixtures --full` (it writes compat/RESULTS.md).
+
+mod common;
+
+use sphysics::compat::{render, run_suite, Stage, SuiteOptions, Verdict};
+use sphysics::post::diff::ToleranceFile;
+use std::path::Path;
+
+fn suite(only: &[&str], stages: Vec<Stage>) -> Vec<sphysics::compat::Row> {
+    let tol = ToleranceFile::parse(
+        Path::new("compat/tolerances.toml"),
+        sphysics::cli::DEFAULT_TOLERANCES,
+    )
+    .unwrap();
+    run_suite(
+        &SuiteOptions {
+            fixtures: common::fixtures(),
+            stages,
+            only: only.iter().map(|s| s.to_string()).collect(),
+            work: std::env::temp_dir().join(format!("sphysics_compat_test_{}", std::process::id())),
+            tolerances: tol,
+        },
+        |_| {},
+    )
+    .unwrap()
+}
+
+#[test]
+fn case1_and_the_control_pass_gen_and_early() {
+    let rows = suite(&["Case1", "options/BASE"], vec![Stage::Gen, Stage::Early]);
+    let md = render(&rows, "# test\n");
+    for case in ["Case1", "options/BASE"] {
+        for stage in [Stage::Gen, Stage::Early] {
+            let n = rows
+                .iter()
+                .filter(|r| r.case == case && r.stage == stage)
+                .count();
+            assert!(n >= 5, "{case} {stage:?}: {n} rows\n{md}");
+        }
+    }
+    // The judged quantities are there: positions, DT times, energies.
+    for q in [
+        "x",
+        "z",
+        "u",
+        "rho",
+        "time",
+        "energies (relative to peak)",
+        "IPART (lines differing)",
+    ] {
+        assert!(rows.iter().any(|r| r.quantity == q), "no {q} row\n{md}");
+    }
+    assert!(rows.iter().all(|r| r.verdict == Verdict::Pass), "{md}");
+}
+
+#[test]
+fn unsupported_cases_are_listed_with_their_reason() {
+    let rows = suite(
+        &["Case2", "Case4", "options/E3"],
+        vec![Stage::Gen, Stage::Early],
+    );
+    let md = render(&rows, "");
+    let reason = |case: &str, stage: Stage| {
+        rows.iter()
+            .find(|r| r.case == case && r.stage == stage)
+            .map(|r| match &r.verdict {
+                Verdict::NotRun(w) => w.clone(),
+                v => format!("{v:?}"),
+            })
+            .unwrap_or_else(|| panic!("no {case} row\n{md}"))
+    };
+    assert!(
+        reason("Case2", Stage::Early).contains("moving boundaries"),
+        "{md}"
+    );
+    assert!(
+        reason("Case4", Stage::Gen).contains("case files only"),
+        "{md}"
+    );
+    assert!(
+        reason("options/E3", Stage::Early).contains("morris-sound-speed"),
+        "{md}"
+    );
+    // Case 2's generator output is still compared, and identical.
+    assert!(rows
+        .iter()
+        .any(|r| r.case == "Case2" && r.stage == Stage::Gen && r.verdict == Verdict::Pass));
+    assert!(md.contains("not run: "), "{md}");
+}
