@@ -7,8 +7,8 @@
 //! - the bed pressure is hydrostatic within 2%: a gauge in the middle of the bed, i.e. a
 //!   least-squares line through the pressures of the fluid particles of the central column
 //!   (more than 3h from every side wall) in the bulk (more than 2h from the bed and from the
-//!   surface), extrapolated to the bed level, equals ρ0 g H: the mean over 0.5–1 s within 2%,
-//!   every frame from 0.5 s within 2% (2D) or 5% (3D). The start rings (±8% at first).
+//!   surface), extrapolated to the bed level, equals ρ0 g H: every frame from 0.5 s within 2%,
+//!   and their mean. The start rings (±8% at first).
 //!
 //! With the coefficient 10 of case 1 the fluid corner particle next to the bed reaches
 //! 0.05 m/s in the first 0.01 s (the softer fluid settles further onto the walls), so the tank
@@ -78,7 +78,7 @@ impl Centre {
     }
 }
 
-fn tank(case: &str, dim: Dim, tag: &str, frame_tol: f64) {
+fn tank(case: &str, dim: Dim, tag: &str) {
     let f = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests")
         .join(case);
@@ -159,10 +159,10 @@ fn tank(case: &str, dim: Dim, tag: &str, frame_tol: f64) {
         assert!(fr.max_speed < speed_limit, "{name}: {fr:?}");
         // The weakly-compressible start rings (the fluid settles onto the dynamic-boundary
         // walls and the column oscillates, decaying over a few tenths of a second); from
-        // t = 0.5 s on every frame must be within `frame_tol` and their mean within 2%.
+        // t = 0.5 s on every frame must be within 2%, and so must their mean.
         if t >= 0.5 - 1e-9 {
             assert!(
-                (fr.bed_pressure / p_bed - 1.0).abs() < frame_tol,
+                (fr.bed_pressure / p_bed - 1.0).abs() < 0.02,
                 "{name}: bed pressure {fr:?} vs {p_bed}"
             );
             mean += fr.bed_pressure;
@@ -183,13 +183,13 @@ fn tank(case: &str, dim: Dim, tag: &str, frame_tol: f64) {
 
 #[test]
 fn tank_2d_stays_at_rest_with_hydrostatic_bed_pressure() {
-    tank("tank_2d.txt", Dim::Two, "tank2d", 0.02);
+    tank("tank_2d.txt", Dim::Two, "tank2d");
 }
 
 #[test]
 #[ignore = "a few minutes: run with --ignored"]
 fn tank_3d_stays_at_rest_with_hydrostatic_bed_pressure() {
-    // In 3D the column keeps ringing by ±3% at the centre after 0.5 s (the four side walls
-    // and their edges carry part of the settling); each frame within 5%, the mean within 2%.
-    tank("tank_3d.txt", Dim::Three, "tank3d", 0.05);
+    // Measured: max |u| 0.028 m/s (first frame, limit 0.034); from 0.5 s every frame's bed
+    // pressure within ±1.8%, their mean +0.26%.
+    tank("tank_3d.txt", Dim::Three, "tank3d");
 }

@@ -14,6 +14,7 @@ pub mod filter;
 pub mod forces;
 pub mod kernel;
 pub mod neighbours;
+pub mod rough;
 pub mod run;
 pub mod viscosity;
 

@@ -1,0 +1,273 @@
+//! The rough-channel model of Gabreil et al. (2022) — its geometry, as pure functions: the
+//! direction-dependent mixing lengths of the modified SPS closure and the roughness-drag
+//! layer (`../shared/reference/ROUGH_CHANNEL_MODEL.md` §3.2, §4.2, §4.3).
+//!
+//! Axes are ours (SPHysics'): x streamwise, y lateral, z vertical. The paper's (x, y, z) is
+//! our (x, z, y). Distances: `bed` = height above the numerical bed (the zero-velocity datum,
+//! h_d below the sphere crest), `wall` = distance to the nearer side wall.
+//!
+//! Not wired into the solver yet: the viscosity variant and the drag body force that use these
+//! come with issue 5.
+
+/// Von Kármán's constant.
+pub const KAPPA: f64 = 0.40;
+
+/// How the three mixing lengths follow from the boundary distances (§3.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MixingVariant {
+    /// The default: l_x = l_lat = κ F_s m, l_vert = κ F_s √(d_b m), m = min(d_b, d_w).
+    #[default]
+    Directional,
+    /// A1: isotropic, every length κ F_s m.
+    Isotropic,
+}
+
+/// Direction-dependent mixing lengths in a channel of depth `depth` (the mean depth H above the
+/// datum) and width `width` (B, side walls at y = 0 and y = B).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MixingLength {
+    /// H (m).
+    pub depth: f64,
+    /// B (m).
+    pub width: f64,
+    /// κ.
+    pub kappa: f64,
+    /// Which distribution.
+    pub variant: MixingVariant,
+}
+
+impl MixingLength {
+    /// The model's defaults (κ = 0.4, directional lengths).
+    pub fn new(depth: f64, width: f64) -> Self {
+        Self {
+            depth,
+            width,
+            kappa: KAPPA,
+            variant: MixingVariant::Directional,
+        }
+    }
+
+    /// (l_x, l_y, l_z) in our axes (streamwise, lateral, vertical) at lateral position `y` and
+    /// height `z` above the datum. Zero at and outside the walls, the bed and the surface.
+    pub fn lengths(&self, y: f64, z: f64) -> [f64; 3] {
+        let wall = y.min(self.width - y);
+        if z <= 0.0 || z >= self.depth || wall <= 0.0 {
+            return [0.0; 3];
+        }
+        let fs = (1.0 - z / self.depth).max(0.0).sqrt();
+        let m = z.min(wall);
+        let l = self.kappa * fs * m;
+        match self.variant {
+            MixingVariant::Directional => [l, l, self.kappa * fs * (z * m).sqrt()],
+            MixingVariant::Isotropic => [l, l, l],
+        }
+    }
+
+    /// The coefficient ½(l_i² + l_j²) of stress component (i, j) (our axes, 0 = x, 1 = y,
+    /// 2 = z); for i = j it is l_i².
+    pub fn coefficient(l: &[f64; 3], i: usize, j: usize) -> f64 {
+        0.5 * (l[i] * l[i] + l[j] * l[j])
+    }
+}
+
+/// The roughness layer: spheres of diameter `diameter` in a close-packed hexagonal layer,
+/// exposed `h_d` above the datum, with drag coefficient `c_d`, and the bed/wall ratio `k` of
+/// the Yang & Lim division lines (§4.2, §4.3).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Roughness {
+    /// D (m).
+    pub diameter: f64,
+    /// h_d (m): crest height above the datum.
+    pub h_d: f64,
+    /// C_d.
+    pub c_d: f64,
+    /// k = u*_bed / u*_wall.
+    pub k: f64,
+}
+
+impl Roughness {
+    /// Sphere radius R.
+    pub fn radius(&self) -> f64 {
+        0.5 * self.diameter
+    }
+
+    /// Chord of the exposed cap at height `s` above the datum (0 outside 0 ≤ s ≤ h_d).
+    pub fn chord(&self, s: f64) -> f64 {
+        if !(0.0..=self.h_d).contains(&s) {
+            return 0.0;
+        }
+        let r = self.radius();
+        let sc = self.h_d - r;
+        2.0 * (r * r - (s - sc) * (s - sc)).max(0.0).sqrt()
+    }
+
+    /// A_d: frontal area of the exposed cap, ∫₀^{h_d} c ds.
+    pub fn frontal_area(&self) -> f64 {
+        let r = self.radius();
+        let h = self.h_d.min(self.diameter);
+        r * r * ((r - h) / r).acos() - (r - h) * (2.0 * r * h - h * h).max(0.0).sqrt()
+    }
+
+    /// A_τ: planar area per sphere of a close-packed hexagonal layer, (√3/2) D².
+    pub fn planar_area(&self) -> f64 {
+        0.5 * 3f64.sqrt() * self.diameter * self.diameter
+    }
+
+    /// W_d(s) = h_d c(s) / A_d: the layer shape function, mean 1 over the layer.
+    pub fn shape(&self, s: f64) -> f64 {
+        self.h_d * self.chord(s) / self.frontal_area()
+    }
+
+    /// Frontal-area density a_f(s) = c(s) / A_τ (1/m).
+    pub fn area_density(&self, s: f64) -> f64 {
+        self.chord(s) / self.planar_area()
+    }
+
+    /// The self-consistent default k = 1 + √(1 − 2H/B) (§4.3), for H ≤ B/2.
+    pub fn default_k(depth: f64, width: f64) -> f64 {
+        1.0 + (1.0 - 2.0 * depth / width).max(0.0).sqrt()
+    }
+
+    /// Drag acceleration of a fluid particle at lateral position `y`, height `z`, velocity
+    /// `u` (our axes) in a channel of width `width`: the bed drag on (u_x, u_y) below the
+    /// division line z ≤ k·d_w, the wall drag (scaled 1/k²) on (u_x, u_z) above it.
+    pub fn acceleration(&self, y: f64, z: f64, u: [f64; 3], width: f64) -> [f64; 3] {
+        let wall = y.min(width - y);
+        if z <= 0.0 || wall <= 0.0 {
+            return [0.0; 3];
+        }
+        let (ut, s, scale) = if z <= self.k * wall {
+            ([u[0], u[1], 0.0], z, 1.0)
+        } else {
+            ([u[0], 0.0, u[2]], wall, 1.0 / (self.k * self.k))
+        };
+        if s >= self.h_d {
+            return [0.0; 3];
+        }
+        let speed = (ut[0] * ut[0] + ut[1] * ut[1] + ut[2] * ut[2]).sqrt();
+        let f = -scale * 0.5 * self.c_d * self.area_density(s) * speed;
+        [f * ut[0], f * ut[1], f * ut[2]]
+    }
+}
+
+/// The area of a circular segment of height `h` on a circle of radius `r`, ½r²(θ − sin θ)
+/// (an independent form of [`Roughness::frontal_area`], for the tests).
+pub fn cap_area(r: f64, h: f64) -> f64 {
+    let theta = 2.0 * ((r - h) / r).acos();
+    0.5 * r * r * (theta - theta.sin())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn layer(h_d: f64) -> Roughness {
+        Roughness {
+            diameter: 0.025,
+            h_d,
+            c_d: 0.45,
+            k: 1.9,
+        }
+    }
+
+    #[test]
+    fn roughness_geometry_matches_the_spec_table() {
+        // §4.2: A_d/A_τ = 0.250 (h_d = 8 mm), 0.167 (6 mm); A_τ = 541.3 mm²;
+        // a_f(0) = 43.1 and 39.5 1/m, mean a_f = 31.3 and 27.9 1/m.
+        for (h_d, ratio, af0, mean) in [(0.008, 0.250, 43.1, 31.3), (0.006, 0.167, 39.5, 27.9)] {
+            let r = layer(h_d);
+            assert!((r.planar_area() * 1e6 - 541.3).abs() < 0.05);
+            assert!((r.frontal_area() / r.planar_area() - ratio).abs() < 5e-4);
+            assert!(
+                (r.area_density(0.0) - af0).abs() < 0.05,
+                "{}",
+                r.area_density(0.0)
+            );
+            let mean_af = r.frontal_area() / r.planar_area() / h_d;
+            assert!((mean_af - mean).abs() < 0.05, "{mean_af}");
+            // A_d is the integral of the chord; W_d averages to 1 over the layer.
+            let n = 20_000;
+            let ds = h_d / n as f64;
+            let (mut a, mut w) = (0.0, 0.0);
+            for i in 0..n {
+                let s = (i as f64 + 0.5) * ds;
+                a += r.chord(s) * ds;
+                w += r.shape(s) * ds / h_d;
+            }
+            assert!((a / r.frontal_area() - 1.0).abs() < 1e-6);
+            assert!((w - 1.0).abs() < 1e-6);
+            assert!((cap_area(r.radius(), h_d) / r.frontal_area() - 1.0).abs() < 1e-12);
+            assert_eq!(r.chord(h_d + 1e-9), 0.0);
+            assert!(r.chord(h_d) < 1e-12, "zero at the crest");
+        }
+    }
+
+    #[test]
+    fn default_k_matches_the_spec_table() {
+        for (h, k) in [
+            (0.044, 1.899),
+            (0.054, 1.875),
+            (0.072, 1.829),
+            (0.102, 1.746),
+        ] {
+            assert!((Roughness::default_k(h, 0.46) - k).abs() < 5e-4, "{h}");
+        }
+    }
+
+    #[test]
+    fn mixing_lengths_vanish_at_walls_and_follow_the_log_law_in_the_middle() {
+        let ml = MixingLength::new(0.044, 0.46);
+        for z in [0.0, 0.044, 0.05, -0.001] {
+            assert_eq!(ml.lengths(0.2, z), [0.0; 3], "z = {z}");
+        }
+        for y in [0.0, 0.46, -0.01] {
+            assert_eq!(ml.lengths(y, 0.02), [0.0; 3], "y = {y}");
+        }
+        // Middle zone (d_w ≥ d_b): all three equal κ z √(1 − z/H).
+        for z in [0.001, 0.01, 0.03, 0.043] {
+            let l = ml.lengths(0.23, z);
+            let lb = KAPPA * z * (1.0 - z / 0.044).sqrt();
+            for li in l {
+                assert!((li - lb).abs() < 1e-15, "{l:?} vs {lb}");
+            }
+        }
+        // Edge zone at d_w = 5 mm, z = 20 mm: l_x = l_y = κ F_s d_w, l_z = κ F_s √(z d_w).
+        let (y, z) = (0.005, 0.02);
+        let fs = (1.0 - z / 0.044f64).sqrt();
+        let l = ml.lengths(y, z);
+        assert!((l[0] - KAPPA * fs * y).abs() < 1e-15);
+        assert!((l[1] - KAPPA * fs * y).abs() < 1e-15);
+        assert!((l[2] - KAPPA * fs * (z * y).sqrt()).abs() < 1e-15);
+        // Continuous at the zone boundary d_w = d_b.
+        let a = ml.lengths(0.01 - 1e-9, 0.01);
+        let b = ml.lengths(0.01 + 1e-9, 0.01);
+        for k in 0..3 {
+            assert!((a[k] - b[k]).abs() < 1e-9);
+        }
+        assert_eq!(MixingLength::coefficient(&[1.0, 2.0, 3.0], 0, 2), 5.0);
+    }
+
+    #[test]
+    fn drag_is_the_spec_formula_and_splits_at_the_division_line() {
+        let r = layer(0.008);
+        let b = 0.46;
+        let u = [0.3, 0.02, -0.01];
+        // Bed subregion (z ≤ k d_w): acts on (u_x, u_y).
+        let (y, z) = (0.2, 0.004);
+        let a = r.acceleration(y, z, u, b);
+        let ut = (u[0] * u[0] + u[1] * u[1]).sqrt();
+        let want = -0.5 * 0.45 * r.area_density(z) * ut;
+        assert!((a[0] - want * u[0]).abs() < 1e-15 && (a[1] - want * u[1]).abs() < 1e-15);
+        assert_eq!(a[2], 0.0);
+        // Wall subregion (z > k d_w): acts on (u_x, u_z), scaled by 1/k².
+        let (y, z) = (0.002, 0.03);
+        let a = r.acceleration(y, z, u, b);
+        let ut = (u[0] * u[0] + u[2] * u[2]).sqrt();
+        let want = -0.5 * 0.45 * r.area_density(0.002) * ut / (1.9 * 1.9);
+        assert!((a[0] - want * u[0]).abs() < 1e-15 && (a[2] - want * u[2]).abs() < 1e-15);
+        assert_eq!(a[1], 0.0);
+        // Above the crest and beyond h_d from the wall: no drag.
+        assert_eq!(r.acceleration(0.2, 0.009, u, b), [0.0; 3]);
+        assert_eq!(r.acceleration(0.05, 0.03, u, b), [0.0; 3]);
+    }
+}
