@@ -6,7 +6,7 @@
 use super::correction::{kgc_inverse, Correction};
 use super::kernel::Kernel;
 use super::neighbours::{Neighbours, Periodic};
-use super::viscosity::{sps_stress, Pair, Viscosity};
+use super::viscosity::{Pair, Viscosity};
 use super::State;
 use nalgebra::{SMatrix, SVector};
 use rayon::prelude::*;
@@ -207,7 +207,7 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
     if V::SPS {
         for (a, r) in rates.iter().enumerate() {
             s.tau[a] = if a >= nb {
-                sps_stress(&r.grad, pc.smag, pc.blin) / s.rho[a]
+                visc.stress(&r.grad, &s.x[a], pc.smag, pc.blin) / s.rho[a]
             } else {
                 SMatrix::zeros()
             };
