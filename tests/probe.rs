@@ -43,24 +43,9 @@ fn hydrostatic_tank_gauge_reads_rho_g_depth_and_the_still_surface() {
     let (g, dir) = common::generate_into(&case, dim, "probe_tank");
     let d = Indat::read(&dir.join("INDAT")).unwrap();
     let nb = d.nb as usize;
-    // As in solver_tank.rs: SPHysicsgen's boundary-pressure correction reaches only the wall
-    // particles inside the last fill box, so the outer DBC layers would start at ρ0 and the
-    // fluid would fall into that pressure hole. Correct every wall particle below the fill top
-    // (the generator's hydrostatic reference), scaling its mass with its density as the
-    // generator does.
+    common::hydrostatic_walls(&dir, &g, dim);
+    let rho0 = f64::from(d.rho0);
     let ip = &g.particles;
-    let mut start = Particles::read(&dir.join("IPART"), Some(dim)).unwrap();
-    let (b, gamma, rho0) = (f64::from(d.b), f64::from(d.gamma), f64::from(d.rho0));
-    let fill_top = ((nb..ip.len()).map(|i| ip.z[i]).fold(f64::MIN, f64::max) * 1e6).round() / 1e6;
-    for i in 0..nb {
-        if start.z[i] < fill_top {
-            let rho = rho0 * (1.0 + rho0 * 9.81 * (fill_top - start.z[i]) / b).powf(1.0 / gamma);
-            start.m[i] *= rho / start.rho[i];
-            start.rho[i] = rho;
-            start.p[i] = b * ((rho / rho0).powf(gamma) - 1.0);
-        }
-    }
-    start.write(&dir.join("IPART")).unwrap();
     // The still-water surface: half a layer pitch above the top fluid layer.
     let mut levels: Vec<f64> = (nb..ip.len()).map(|i| ip.z[i]).collect();
     levels.sort_by(f64::total_cmp);

@@ -87,25 +87,10 @@ fn tank(case: &str, dim: Dim, tag: &str) {
     d.out = 0.01;
     d.write(&dir.join("INDAT")).unwrap();
     let nb = d.nb as usize;
-    // SPHysicsgen's boundary-pressure correction reaches only the wall particles inside the
-    // last fill box, so the outer DBC layers (x < 0, beyond the right-hand fluid, z < 0) would
-    // start at ρ0 and the fluid would fall into that pressure hole. Correct every wall particle
-    // below the fill top (the generator's hydrostatic reference), scaling its mass with its
-    // density as the generator does.
+    common::hydrostatic_walls(&dir, &g, dim);
     let ip = &g.particles;
-    let mut start = Particles::read(&dir.join("IPART"), Some(dim)).unwrap();
-    let (b, gamma, rho0) = (f64::from(d.b), f64::from(d.gamma), f64::from(d.rho0));
-    let fill_top = ((nb..ip.len()).map(|i| ip.z[i]).fold(f64::MIN, f64::max) * 1e6).round() / 1e6;
-    for i in 0..nb {
-        if start.z[i] < fill_top {
-            let rho = rho0 * (1.0 + rho0 * 9.81 * (fill_top - start.z[i]) / b).powf(1.0 / gamma);
-            start.m[i] *= rho / start.rho[i];
-            start.rho[i] = rho;
-            start.p[i] = b * ((rho / rho0).powf(gamma) - 1.0);
-        }
-    }
-    start.write(&dir.join("IPART")).unwrap();
     let gravity = 9.81;
+    let rho0 = f64::from(d.rho0);
     // The fluid's layers: bed half a layer pitch below the lowest, surface half above the top.
     let mut levels: Vec<f64> = (nb..ip.len()).map(|i| ip.z[i]).collect();
     levels.sort_by(f64::total_cmp);

@@ -74,3 +74,27 @@ pub fn front(xs: &[f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     v[((v.len() - 1) as f64 * 0.995) as usize]
 }
+
+/// SPHysicsgen's boundary-pressure correction reaches only the wall particles inside the last
+/// fill box, so in a tank the outer DBC layers would start at ρ0 and the fluid would fall into
+/// that pressure hole. This corrects every wall particle of `dir/IPART` below the top fluid
+/// layer (the generator's hydrostatic reference) to the hydrostatic density, scaling its mass
+/// with its density as the generator does.
+pub fn hydrostatic_walls(dir: &Path, g: &sphysics::gen::Generated, dim: sphysics::io::Dim) {
+    use sphysics::io::part::Particles;
+    let d = &g.indat;
+    let nb = d.nb as usize;
+    let ip = &g.particles;
+    let mut start = Particles::read(&dir.join("IPART"), Some(dim)).unwrap();
+    let (b, gamma, rho0) = (f64::from(d.b), f64::from(d.gamma), f64::from(d.rho0));
+    let fill_top = ((nb..ip.len()).map(|i| ip.z[i]).fold(f64::MIN, f64::max) * 1e6).round() / 1e6;
+    for i in 0..nb {
+        if start.z[i] < fill_top {
+            let rho = rho0 * (1.0 + rho0 * 9.81 * (fill_top - start.z[i]) / b).powf(1.0 / gamma);
+            start.m[i] *= rho / start.rho[i];
+            start.rho[i] = rho;
+            start.p[i] = b * ((rho / rho0).powf(gamma) - 1.0);
+        }
+    }
+    start.write(&dir.join("IPART")).unwrap();
+}
