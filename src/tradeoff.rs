@@ -349,12 +349,17 @@ pub fn report(
     }
     // Pareto plot: front error against CPU seconds, one series per family.
     let mut series = Vec::new();
+    // The reference run (error 0 by definition; other families list it again when it is their
+    // base) is neither plotted nor recommended.
+    let is_ref = |o: &Outcome| {
+        o.np == reference.np && o.steps == reference.steps && o.cpu_s == reference.cpu_s
+    };
     let mut fams: Vec<&str> = outcomes.iter().map(|o| o.family).collect();
     fams.dedup();
     for f in &fams {
         let pts: Vec<(f64, f64)> = outcomes
             .iter()
-            .filter(|o| o.family == *f && !std::ptr::eq(*o, reference))
+            .filter(|o| o.family == *f && !is_ref(o))
             .filter_map(|o| o.errors.map(|e| (o.cpu_s, e[0].max(1e-5))))
             .collect();
         series.push(Series::new(*f, pts, Style::Markers));
@@ -362,6 +367,7 @@ pub fn report(
     let front_pts: Vec<(f64, f64)> = pareto(
         outcomes
             .iter()
+            .filter(|o| !is_ref(o))
             .filter_map(|o| o.errors.map(|e| (o.cpu_s, e[0].max(1e-5))))
             .collect(),
     );
@@ -387,7 +393,9 @@ pub fn report(
     for target in [0.005, 0.01, 0.02, 0.05] {
         let best = outcomes
             .iter()
-            .filter(|o| o.errors.is_some_and(|e| e[0] <= target) && o.lost <= reference.lost)
+            .filter(|o| {
+                !is_ref(o) && o.errors.is_some_and(|e| e[0] <= target) && o.lost <= reference.lost
+            })
             .min_by(|a, b| a.cpu_s.total_cmp(&b.cpu_s));
         match best {
             Some(b) => {
@@ -407,7 +415,7 @@ pub fn report(
             None => {
                 let _ = writeln!(
                     s,
-                    "- for a front error ≤ {:.1}%: only the reference itself.",
+                    "- for a front error ≤ {:.1}%: none of these runs; only the reference resolution.",
                     100.0 * target
                 );
             }
