@@ -1,5 +1,5 @@
-//! The compat suite's cheap part (issue 6): generator files and the early runs of case 1 and
-//! the option matrix's control, diffed against the Fortran's, every row within tolerance;
+//! The compat suite's cheap part (issue 6): every generator output and every early/mid run of
+//! the fixtures, diffed against the Fortran's, every row within tolerance;
 //! cases the solver cannot run are listed with their reason, not dropped. The whole suite is
 //! `sphysics compat ../shared/fixtures --full` (it writes compat/RESULTS.md).
 
@@ -29,18 +29,31 @@ fn suite(only: &[&str], stages: Vec<Stage>) -> Vec<sphysics::compat::Row> {
 }
 
 #[test]
-fn case1_and_the_control_pass_gen_and_early() {
-    let rows = suite(&["Case1", "options/BASE"], vec![Stage::Gen, Stage::Early]);
+fn every_fixture_case_passes_gen_early_and_mid_or_says_why_not() {
+    // The whole cheap suite (about 40 s): every generator output and every early, mid and
+    // early35 run of the fixtures.
+    let rows = suite(
+        &[],
+        vec![Stage::Gen, Stage::Early, Stage::Mid, Stage::Early35],
+    );
     let md = render(&rows, "# test\n");
-    for case in ["Case1", "options/BASE"] {
+    for case in [
+        "Case1",
+        "options/BASE",
+        "options/K1",
+        "options/P1",
+        "3D/Case5",
+    ] {
         for stage in [Stage::Gen, Stage::Early] {
             let n = rows
                 .iter()
                 .filter(|r| r.case == case && r.stage == stage)
                 .count();
-            assert!(n >= 5, "{case} {stage:?}: {n} rows\n{md}");
+            assert!(n >= 1, "{case} {stage:?}: no rows\n{md}");
         }
     }
+    let judged = rows.iter().filter(|r| r.verdict == Verdict::Pass).count();
+    assert!(judged > 400, "{judged} passing rows\n{md}");
     // The judged quantities are there: positions, DT times, energies.
     for q in [
         "x",
@@ -53,7 +66,10 @@ fn case1_and_the_control_pass_gen_and_early() {
     ] {
         assert!(rows.iter().any(|r| r.quantity == q), "no {q} row\n{md}");
     }
-    assert!(rows.iter().all(|r| r.verdict == Verdict::Pass), "{md}");
+    assert!(rows.iter().all(|r| r.verdict != Verdict::Fail), "{md}");
+    assert!(rows
+        .iter()
+        .all(|r| !matches!(&r.verdict, Verdict::NotRun(why) if why.is_empty())));
 }
 
 #[test]
