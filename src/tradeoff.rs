@@ -220,7 +220,10 @@ pub fn families(base: &Case, dxs: &[f64]) -> Vec<Variant> {
     };
     for &dx in dxs {
         let mut c = base.clone();
-        if let Geometry::Box(b) = &mut c.geometry {
+        // The case's own spacing is the case as shipped (so the run is shared with the other
+        // families' base instead of differing in the last bit of a region limit).
+        let rescale = (dx - base_dx).abs() > 1e-12 * base_dx.abs();
+        if let (true, Geometry::Box(b)) = (rescale, &mut c.geometry) {
             let ratio = dx / base_dx;
             for (k, d) in b.d.iter_mut().enumerate() {
                 if *d > 0.0 && (k != 1 || c.dim == Dim::Three) {
@@ -473,6 +476,29 @@ mod tests {
             "{}",
             front_error(&o, &r)
         );
+    }
+
+    #[test]
+    fn the_resolution_family_at_the_case_spacing_is_the_case_itself() {
+        // So the reference run of case 5 is shared with the other families' base, and the
+        // coarser runs keep the wet bed one layer thick and the fluid one spacing off the walls.
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("legacy_inputs/Case5_3D.txt");
+        let base = read_case(&path, Dim::Three).unwrap();
+        let v = families(&base, &[0.045, 0.0225]);
+        assert_eq!(v[1].case, base);
+        let Geometry::Box(b) = &v[0].case.geometry else {
+            panic!("box")
+        };
+        assert_eq!(b.d, [0.045; 3]);
+        let Initial::Fill { regions, .. } = &b.initial else {
+            panic!("fill")
+        };
+        // The reservoir starts one spacing off the walls; the thin bed layers stay 7.5 mm.
+        assert!((regions[0].min[0] - 0.045).abs() < 1e-12);
+        assert!((regions[0].max[1] - (0.67 - 0.045)).abs() < 1e-12);
+        assert!((regions[1].max[2] - regions[1].min[2] - 0.0075).abs() < 1e-12);
+        let generated = crate::gen::generate(&v[0].case).unwrap();
+        assert!(generated.particles.len() > 5000);
     }
 
     #[test]
