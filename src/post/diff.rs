@@ -65,8 +65,8 @@ pub struct Tolerances {
     /// Fluid centre of mass: largest difference of any coordinate (m).
     #[serde(default)]
     pub centre: Option<f64>,
-    /// Free-surface height profile (highest fluid z per x bin of width 2·dx): largest
-    /// difference over the bins both sides have (m).
+    /// Free-surface height profile (equivalent water depth per x bin of width 2·dx, see
+    /// [`surface_profile`]): largest difference over the bins (m).
     #[serde(default)]
     pub surface: Option<f64>,
     /// Whether frames missing on one side make the diff fail (default: yes).
@@ -468,30 +468,36 @@ pub fn centre(p: &Particles, fluid: std::ops::Range<usize>) -> [f64; 3] {
     c
 }
 
-/// The free-surface height profile: the highest fluid z in each x bin of width `bin`
-/// (bin k covers [k·bin, (k+1)·bin)).
+/// The free-surface height profile as a water-level gauge sees it: in each x bin of width
+/// `bin` (bin k covers [k·bin, (k+1)·bin)) the fluid volume Σ m/ρ divided by the bin's plan
+/// area `bin · width` (`width` = 1 in 2D, the domain width in 3D) — the equivalent depth of
+/// the water in the bin. Unlike the highest particle it does not jump with one splash.
 pub fn surface_profile(
     p: &Particles,
     fluid: std::ops::Range<usize>,
     bin: f64,
+    width: f64,
 ) -> BTreeMap<i64, f64> {
     let mut out: BTreeMap<i64, f64> = BTreeMap::new();
-    if bin <= 0.0 {
+    if bin <= 0.0 || width <= 0.0 {
         return out;
     }
     for i in fluid {
         let k = (p.x[i] / bin).floor() as i64;
-        let e = out.entry(k).or_insert(f64::MIN);
-        *e = e.max(p.z[i]);
+        *out.entry(k).or_insert(0.0) += p.m[i] / p.rho[i] / (bin * width);
     }
     out
 }
 
-/// Largest difference of two surface profiles over the bins both have.
+/// Largest difference of two surface profiles over the bins either has (an empty bin is
+/// depth 0).
 pub fn surface_difference(a: &BTreeMap<i64, f64>, b: &BTreeMap<i64, f64>) -> f64 {
-    a.iter()
-        .filter_map(|(k, za)| b.get(k).map(|zb| (za - zb).abs()))
-        .fold(0.0, f64::max)
+    let d = |x: &BTreeMap<i64, f64>, y: &BTreeMap<i64, f64>| {
+        x.iter()
+            .map(|(k, zx)| (zx - y.get(k).copied().unwrap_or(0.0)).abs())
+            .fold(0.0, f64::max)
+    };
+    d(a, b).max(d(b, a))
 }
 
 fn series(file: &str, cols: &[&str], a: &[Vec<f64>], b: &[Vec<f64>]) -> SeriesDiff {
@@ -577,6 +583,10 @@ pub fn diff_dirs(a: &Path, b: &Path, tol: &Tolerances) -> Result<Report> {
         .map(|f| f.name.clone())
         .collect();
     let bin = 2.0 * db.dx;
+    let width = match dim {
+        Dim::Two => 1.0,
+        Dim::Three => f64::from(db.vly.max(f32::MIN_POSITIVE)),
+    };
     let names = field_names(dim);
     let mut out_frames = Vec::new();
     let mut checks = Vec::new();
@@ -643,8 +653,8 @@ pub fn diff_dirs(a: &Path, b: &Path, tol: &Tolerances) -> Result<Report> {
             potential: (potential(&pa, fl.clone()), potential(&pb, fl.clone())),
             centre: (centre(&pa, fl.clone()), centre(&pb, fl.clone())),
             surface: surface_difference(
-                &surface_profile(&pa, fl.clone(), bin),
-                &surface_profile(&pb, fl.clone(), bin),
+                &surface_profile(&pa, fl.clone(), bin, width),
+                &surface_profile(&pb, fl.clone(), bin, width),
             ),
         };
         out_frames.push(FrameDiff {
@@ -933,17 +943,27 @@ mod tests {
         assert!((potential(&p, r.clone()) - GRAVITY * 201.0).abs() < 1e-9);
         let c = centre(&p, r.clone());
         assert!((c[0] - 1.0).abs() < 1e-12 && (c[2] - 0.5).abs() < 1e-12 && c[1] == 0.0);
-        // Bins of 0.5 m: the highest z in [0, 0.5) is 0.49/2 (floating point places 0.5 in
-        // the second bin).
-        let s = surface_profile(&p, r.clone(), 0.5);
+        // Bins of 0.5 m: 50 particles of volume 2/1000 in [0, 0.5) (floating point places
+        // x = 0.5 in the second bin) make a depth of 50 · 0.002 / 0.5 = 0.2 m; the last bin
+        // [2, 2.5) holds one particle.
+        let s = surface_profile(&p, r.clone(), 0.5, 1.0);
         assert_eq!(s.len(), 5);
-        assert!((s[&0] - 0.245).abs() < 1e-12, "{s:?}");
-        assert!((s[&3] - 0.995).abs() < 1e-12);
-        // Raising one particle of bin 1 above the rest changes only that bin.
+        assert!((s[&0] - 0.2).abs() < 1e-12, "{s:?}");
+        assert!((s[&4] - 0.004).abs() < 1e-12, "{s:?}");
+        // A splash (one particle thrown up) leaves the profile alone; moving it to another
+        // bin changes both bins by its volume over the bin area.
         let mut q = p.clone();
         q.z[60] = 0.9;
-        let sq = surface_profile(&q, r, 0.5);
-        assert!((surface_difference(&sq, &s) - (0.9 - 0.495)).abs() < 1e-12);
+        assert_eq!(
+            surface_difference(&surface_profile(&q, r.clone(), 0.5, 1.0), &s),
+            0.0
+        );
+        q.x[60] = 1.7;
+        let sq = surface_profile(&q, r.clone(), 0.5, 1.0);
+        assert!((surface_difference(&sq, &s) - 0.004).abs() < 1e-12);
+        // In 3D the plan area includes the width.
+        let s3 = surface_profile(&p, r, 0.5, 2.0);
+        assert!((s3[&0] - 0.1).abs() < 1e-12);
     }
 
     #[test]
