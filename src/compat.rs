@@ -149,6 +149,7 @@ fn discover(fixtures: &Path) -> Vec<FixtureCase> {
             if id == "A4" && root.join("extra_fnoauto").is_dir() {
                 let mut r = BTreeMap::new();
                 r.insert(Stage::Early, root.join("extra_fnoauto/early"));
+                r.insert(Stage::Short, root.join("extra_fnoauto/short"));
                 out.push(FixtureCase {
                     name: "options/A4 --fix beeman (vs extra_fnoauto)".into(),
                     root: root.clone(),

@@ -51,7 +51,7 @@ fn numbered(name: &str, prefix: &str) -> Option<usize> {
 /// A generator file (`INDAT`, `IPART`, `Floating_Bodies.txt`, ...) for the run in `dir`: in
 /// `dir` itself (SPHysics runs where it generates), else in `dir/../gen` (the fixtures' layout:
 /// `CaseN/short` beside `CaseN/gen`), else in `dir/../../<dir name>/gen` (a rebuild's runs
-/// beside the originals' generator files). Returns the path in `dir` when neither exists, so the
+/// beside the originals' generator files), else in `dir/../../gen`. Returns the path in `dir` when neither exists, so the
 /// error names the expected place.
 pub fn input_file(dir: &Path, name: &str) -> PathBuf {
     let here = dir.join(name);
@@ -68,6 +68,11 @@ pub fn input_file(dir: &Path, name: &str) -> PathBuf {
         if sibling.exists() {
             return sibling;
         }
+    }
+    // ... or the short run's generator files two levels up (`A4/extra_fnoauto/short` → `A4/gen`).
+    let up = dir.join("../../gen").join(name);
+    if up.exists() {
+        return up;
     }
     here
 }
