@@ -19,6 +19,7 @@ use crate::io::tsunami::TsunamiLandslide;
 use crate::io::vort::Vort;
 use crate::io::wavemaker::Wavemaker;
 use crate::io::Dim;
+use crate::post::frames::detail_window_active;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -85,12 +86,7 @@ pub struct Summary {
 }
 
 fn numbered(name: &str, prefix: &str) -> Option<u32> {
-    let rest = name.strip_prefix(prefix)?;
-    if rest.len() == 4 && rest.bytes().all(|b| b.is_ascii_digit()) {
-        rest.parse().ok()
-    } else {
-        None
-    }
+    crate::post::frames::numbered(name, prefix).map(|n| n as u32)
 }
 
 /// Decoded name of an INDAT option value.
@@ -283,11 +279,6 @@ pub fn summarize_all(paths: &[PathBuf]) -> Result<Summary> {
         .collect();
     cross_check(&mut s);
     Ok(s)
-}
-
-/// Whether the INDAT's detail window can produce DETPART files.
-fn detail_window_active(d: &Indat) -> bool {
-    d.dtrec_det > 0.0 && d.t_end_det >= d.t_sta_det && d.t_end_det >= 0.0
 }
 
 fn cross_check(s: &mut Summary) {

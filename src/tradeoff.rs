@@ -142,7 +142,7 @@ pub fn run_variant(
     })?;
     let cpu_s = crate::cli::cpu_seconds() - c0;
     let d = Indat::read(&dir.join("INDAT"))?;
-    let kinds = Kinds::read(dir)?;
+    let kinds = Kinds::read_with(dir, &d)?;
     let dim = d.dim();
     let gauge = [Gauge {
         name: "bed".into(),

@@ -566,10 +566,10 @@ pub fn diff_dirs(a: &Path, b: &Path, tol: &Tolerances) -> Result<Report> {
             ),
         ));
     }
-    let kinds = Kinds::read(b)?;
-    check_order(a, b, dim, &da)?;
+    let kinds = Kinds::read_with(b, &db)?;
     let fa = frames::list(a)?;
     let fb = frames::list(b)?;
+    check_order(a, b, dim, &da, &fa, &fb)?;
     let by_name_a: BTreeMap<&str, &FrameFile> = fa.iter().map(|f| (f.name.as_str(), f)).collect();
     let names_b: std::collections::BTreeSet<&str> = fb.iter().map(|f| f.name.as_str()).collect();
     let missing_in_a = fb
@@ -620,14 +620,13 @@ pub fn diff_dirs(a: &Path, b: &Path, tol: &Tolerances) -> Result<Report> {
                 fields.push(field_stats(name, kind, ca[k], cb[k], r.clone()));
             }
         }
-        for (k, name) in names.iter().enumerate() {
+        for name in names {
             if let Some(&t) = tol.fields.get(*name) {
                 let worst = fields
                     .iter()
                     .filter(|s| s.field == *name)
                     .map(|s| s.max_abs)
                     .fold(0.0, f64::max);
-                let _ = k;
                 checks.push(Check {
                     at: f.name.clone(),
                     quantity: name.to_string(),
@@ -815,22 +814,27 @@ fn derived_checks(frames: &[FrameDiff], tol: &Tolerances, checks: &mut Vec<Check
     }
 }
 
-/// Refuses folders whose particles are not in the same initial order.
-fn check_order(a: &Path, b: &Path, dim: Dim, d: &Indat) -> Result<()> {
+/// Refuses folders whose particles are not in the same initial order (`fa`, `fb`: their
+/// frames, for folders without IPART).
+fn check_order(
+    a: &Path,
+    b: &Path,
+    dim: Dim,
+    d: &Indat,
+    fa: &[FrameFile],
+    fb: &[FrameFile],
+) -> Result<()> {
     let (ia, ib) = (
         frames::input_file(a, "IPART"),
         frames::input_file(b, "IPART"),
     );
     let spacing = d.dx.max(d.dz).max(1e-12);
-    let (pa, pb, what) = if ia.exists() && ib.exists() {
+    let (pa, pb) = if ia.exists() && ib.exists() {
         (
             Particles::read(&ia, Some(dim))?,
             Particles::read(&ib, Some(dim))?,
-            "IPART",
         )
     } else {
-        let fa = frames::list(a)?;
-        let fb = frames::list(b)?;
         let Some(first) = fb.iter().find(|f| fa.iter().any(|g| g.name == f.name)) else {
             return Ok(());
         };
@@ -897,7 +901,7 @@ fn check_order(a: &Path, b: &Path, dim: Dim, d: &Indat) -> Result<()> {
             return Err(inconsistent(
                 &ia,
                 format!(
-                    "not the same case or not the same particle order: {what} particle {} is at x = {}, z = {} in A but x = {}, z = {} in B",
+                    "not the same case or not the same particle order: IPART particle {} is at x = {}, z = {} in A but x = {}, z = {} in B",
                     i + 1,
                     pa.x[i],
                     pa.z[i],

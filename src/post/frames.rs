@@ -39,13 +39,21 @@ pub struct FrameFile {
     pub time: Option<f64>,
 }
 
-fn numbered(name: &str, prefix: &str) -> Option<usize> {
+/// The number of a frame file name `<prefix>nnnn` (exactly four digits), e.g.
+/// `numbered("PART_0012", "PART_")` = 12.
+pub fn numbered(name: &str, prefix: &str) -> Option<usize> {
     let digits = name.strip_prefix(prefix)?;
     if digits.len() == 4 && digits.bytes().all(|b| b.is_ascii_digit()) {
         digits.parse().ok()
     } else {
         None
     }
+}
+
+/// True when INDAT's DETPART window can write anything: a positive interval and a window
+/// `t_sta_det ≤ t_end_det` that is not wholly before t = 0 (the shipped cases use −1).
+pub fn detail_window_active(d: &Indat) -> bool {
+    d.dtrec_det > 0.0 && d.t_end_det >= d.t_sta_det && d.t_end_det >= 0.0
 }
 
 /// A generator file (`INDAT`, `IPART`, `Floating_Bodies.txt`, ...) for the run in `dir`: in
@@ -123,7 +131,7 @@ pub fn assign_times(frames: &mut [FrameFile], dt: &Dt, indat: Option<&Indat>) {
     } else {
         &rows[..]
     };
-    let detail_window = indat.is_some_and(|d| d.t_end_det >= d.t_sta_det && d.dtrec_det > 0.0);
+    let detail_window = indat.is_some_and(detail_window_active);
     let has_detail = frames.iter().any(|f| f.kind == FrameKind::Detail);
     let mut part_times = Vec::with_capacity(body.len());
     let mut det_times = Vec::new();

@@ -73,13 +73,18 @@ impl Kinds {
     /// [`crate::post::frames::input_file`]).
     pub fn read(dir: &Path) -> Result<Self> {
         let d = Indat::read(&crate::post::frames::input_file(dir, "INDAT"))?;
+        Self::read_with(dir, &d)
+    }
+
+    /// As [`Kinds::read`], with the run's INDAT already read.
+    pub fn read_with(dir: &Path, d: &Indat) -> Result<Self> {
         let fb = crate::post::frames::input_file(dir, "Floating_Bodies.txt");
         let f = if fb.exists() {
             Some(FloatingBodies::read(&fb)?)
         } else {
             None
         };
-        Ok(Self::from_indat(&d, f.as_ref()))
+        Ok(Self::from_indat(d, f.as_ref()))
     }
 
     /// The kind of particle `i` (0-based).

@@ -585,7 +585,7 @@ fn probe_frame<K: Kernel>(
 /// Errors: INDAT, DT or a frame unreadable or malformed; a frame whose row count differs from
 /// INDAT's np; no frame in the folder.
 pub fn probe_run(dir: &Path, gauges: &[Gauge], elevation_at: &[(f64, f64)]) -> Result<ProbeTable> {
-    let indat_path = dir.join("INDAT");
+    let indat_path = frames::input_file(dir, "INDAT");
     let indat = Indat::read(&indat_path)?;
     let dim = indat.dim();
     let h = f64::from(indat.h);
@@ -605,7 +605,7 @@ pub fn probe_run(dir: &Path, gauges: &[Gauge], elevation_at: &[(f64, f64)]) -> R
             indat.i_kernel.to_string(),
         ));
     }
-    let kinds = Kinds::read(dir)?;
+    let kinds = Kinds::read_with(dir, &indat)?;
     let frames = frames::list(dir)?;
     if frames.is_empty() {
         return Err(Error::Inconsistent {

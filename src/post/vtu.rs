@@ -270,8 +270,9 @@ fn entries(jobs: &[&Job]) -> Vec<(f64, String)> {
 /// The dimension comes from `INDAT`, the particle kinds from `INDAT` and
 /// `Floating_Bodies.txt` ([`Kinds::read`]).
 pub fn convert_run(dir: &Path, out: &Path) -> Result<Vec<PathBuf>> {
-    let dim = Indat::read(&dir.join("INDAT"))?.dim();
-    let kinds = Kinds::read(dir)?;
+    let indat = Indat::read(&frames::input_file(dir, "INDAT"))?;
+    let dim = indat.dim();
+    let kinds = Kinds::read_with(dir, &indat)?;
     let list = frames::list(dir)?;
 
     let last_part = list

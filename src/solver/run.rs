@@ -1031,7 +1031,11 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
     let mut out = Outputs::open(dir, !opts.no_output, append_dt)?;
     if let Some(v) = &opts.vtu {
         std::fs::create_dir_all(v).map_err(|e| Error::io(v, e))?;
-        out.vtu = Some((v.clone(), crate::post::kinds::Kinds::read(dir)?, Vec::new()));
+        out.vtu = Some((
+            v.clone(),
+            crate::post::kinds::Kinds::read_with(dir, &d)?,
+            Vec::new(),
+        ));
     }
     let t_of = |t32: f32, t64: f64| {
         if opts.fixes.time_f64 {
