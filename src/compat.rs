@@ -201,8 +201,8 @@ fn generate(case_file: &Path, dim: Dim, dir: &Path) -> Result<()> {
     g.write(dir)
 }
 
-/// The generator files compared byte for byte, with the INDAT records to skip.
-const GEN_FILES: [&str; 9] = [
+/// The generator files compared with the Fortran's.
+pub const GEN_FILES: [&str; 9] = [
     "INDAT",
     "IPART",
     "matlabin",
@@ -213,6 +213,50 @@ const GEN_FILES: [&str; 9] = [
     "Floating_Bodies.txt",
     "NORMALS.init",
 ];
+
+/// How one generator file of ours differs from the Fortran's, line by line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GenFileDiff {
+    /// File name.
+    pub file: &'static str,
+    /// The lines (1-based) that differ, skipped INDAT records left out.
+    pub lines: Vec<usize>,
+    /// The Fortran's file, by line.
+    pub fortran: Vec<String>,
+    /// Ours, by line (empty when we did not write the file).
+    pub ours: Vec<String>,
+}
+
+/// Compares every [`GEN_FILES`] file that the Fortran's folder `reference` holds with the same
+/// file in `ours`, skipping the INDAT records `skip_indat`.
+pub fn gen_file_diffs(ours: &Path, reference: &Path, skip_indat: &[usize]) -> Vec<GenFileDiff> {
+    let lines = |p: &Path| -> Vec<String> {
+        std::fs::read_to_string(p)
+            .unwrap_or_default()
+            .lines()
+            .map(str::to_string)
+            .collect()
+    };
+    GEN_FILES
+        .iter()
+        .filter(|f| reference.join(f).exists())
+        .map(|&file| {
+            let fortran = lines(&reference.join(file));
+            let ours = lines(&ours.join(file));
+            let lines = (0..fortran.len().max(ours.len()))
+                .filter(|&k| fortran.get(k) != ours.get(k))
+                .map(|k| k + 1)
+                .filter(|k| !(file == "INDAT" && skip_indat.contains(k)))
+                .collect();
+            GenFileDiff {
+                file,
+                lines,
+                fortran,
+                ours,
+            }
+        })
+        .collect()
+}
 
 fn gen_rows(c: &FixtureCase, work: &Path) -> Vec<Row> {
     // 2D: gen/ holds the outputs for <stem>_short.txt; 3D case 5: the folder itself holds
@@ -242,23 +286,12 @@ fn gen_rows(c: &FixtureCase, work: &Path) -> Vec<Row> {
         return vec![not_run(&c.name, Stage::Gen, format!("our generator: {e}"))];
     }
     let mut rows = Vec::new();
-    for f in GEN_FILES {
-        let want = reference.join(f);
-        if !want.exists() {
-            continue;
-        }
-        let a = std::fs::read_to_string(&want).unwrap_or_default();
-        let b = std::fs::read_to_string(dir.join(f)).unwrap_or_default();
-        let al: Vec<&str> = a.lines().collect();
-        let bl: Vec<&str> = b.lines().collect();
-        let bad = (0..al.len().max(bl.len()))
-            .filter(|&k| al.get(k) != bl.get(k))
-            .filter(|&k| !(f == "INDAT" && skip.contains(&(k + 1))))
-            .count();
-        let quantity = if f == "INDAT" && !skip.is_empty() {
+    for d in gen_file_diffs(&dir, &reference, skip) {
+        let bad = d.lines.len();
+        let quantity = if d.file == "INDAT" && !skip.is_empty() {
             format!("INDAT (lines differing; records {skip:?} skipped)")
         } else {
-            format!("{f} (lines differing)")
+            format!("{} (lines differing)", d.file)
         };
         rows.push(Row {
             case: c.name.clone(),

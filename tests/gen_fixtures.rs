@@ -31,45 +31,19 @@ fn compare(
     ));
     g.write(&out).unwrap();
     let mut diffs = Vec::new();
-    for f in [
-        "INDAT",
-        "IPART",
-        "matlabin",
-        "obstacle",
-        "wavemaker",
-        "gate",
-        "Tsunami_Landslide.txt",
-        "Floating_Bodies.txt",
-        "NORMALS.init",
-    ] {
-        let want = gen_dir.join(f);
-        if !want.exists() {
+    for d in sphysics::compat::gen_file_diffs(&out, gen_dir, skip_indat_records) {
+        let Some(&k) = d.lines.first() else {
             continue;
-        }
-        let a = std::fs::read_to_string(&want).unwrap();
-        let b = std::fs::read_to_string(out.join(f)).unwrap_or_default();
-        if a == b {
-            continue;
-        }
-        let al: Vec<&str> = a.lines().collect();
-        let bl: Vec<&str> = b.lines().collect();
-        let bad: Vec<usize> = (0..al.len().max(bl.len()))
-            .filter(|&k| al.get(k) != bl.get(k))
-            .filter(|&k| !(f == "INDAT" && skip_indat_records.contains(&(k + 1))))
-            .collect();
-        if bad.is_empty() {
-            continue;
-        }
-        let k = bad[0];
+        };
         diffs.push(format!(
-            "{}: {f}: {} of {} lines differ (ours {} lines); first at line {}:\n  fortran: {:?}\n  ours:    {:?}",
+            "{}: {}: {} of {} lines differ (ours {} lines); first at line {k}:\n  fortran: {:?}\n  ours:    {:?}",
             gen_dir.display(),
-            bad.len(),
-            al.len(),
-            bl.len(),
-            k + 1,
-            al.get(k),
-            bl.get(k)
+            d.file,
+            d.lines.len(),
+            d.fortran.len(),
+            d.ours.len(),
+            d.fortran.get(k - 1),
+            d.ours.get(k - 1)
         ));
     }
     let _ = std::fs::remove_dir_all(&out);
