@@ -4,14 +4,15 @@
 //! mid-depth up, and near the bed off by the log profile's curvature over the kernel, which
 //! scales as (h/z)² (6% at z = 3.3h).
 
-use nalgebra::{SMatrix, SVector};
+mod common;
+
+use nalgebra::SVector;
 use sphysics::solver::correction::Kgc;
 use sphysics::solver::forces::{kgc_matrices, pass, PassConsts};
 use sphysics::solver::kernel::{CubicSpline, Kernel};
 use sphysics::solver::neighbours::{build, Periodic};
 use sphysics::solver::rough::{MixingLength, KAPPA};
 use sphysics::solver::viscosity::{Laminar, LaminarMixingSps};
-use sphysics::solver::State;
 
 #[test]
 fn mixing_length_sps_stress_on_a_log_law_is_rho_l2_shear2() {
@@ -43,24 +44,7 @@ fn mixing_length_sps_stress_on_a_log_law_is_rho_l2_shear2() {
     let np = x.len();
     let rho0 = 1000.0;
     let m = rho0 * dx * dx * dx;
-    let mut s = State::<3> {
-        nb: 0,
-        nbf: 0,
-        vol: vec![m / rho0; np],
-        c: vec![20.0; np],
-        te: vec![0.0; np],
-        iflag: vec![1; np],
-        acc: vec![SVector::zeros(); np],
-        rdot: vec![0.0; np],
-        tedot: vec![0.0; np],
-        xcor: vec![SVector::zeros(); np],
-        tau: vec![SMatrix::zeros(); np],
-        x,
-        v,
-        rho: vec![rho0; np],
-        p: vec![0.0; np],
-        m: vec![m; np],
-    };
+    let mut s = common::fluid_state::<3>(x, v, vec![rho0; np], vec![m; np], vec![0.0; np], 20.0);
     let per = Periodic {
         length: [lx, ly, 0.0],
         min: [0.0, 0.5, 0.0],

@@ -2,7 +2,9 @@
 //! pass in a fully periodic box without gravity or walls, and the vorticity of a solid-body
 //! rotation. (Kernel integrals are unit tests in `src/solver/kernel.rs`.)
 
-use nalgebra::{SMatrix, SVector};
+mod common;
+
+use nalgebra::SVector;
 use sphysics::solver::correction::NoCorrection;
 use sphysics::solver::forces::{pass, vorticity, PassConsts};
 use sphysics::solver::kernel::{CubicSpline, Kernel, Wendland};
@@ -37,24 +39,7 @@ fn periodic_state(n: usize, dx: f64, seed: u64) -> State<2> {
         .iter()
         .map(|r| 1e4 * ((r / 1000.0f64).powi(7) - 1.0))
         .collect();
-    State {
-        nb: 0,
-        nbf: 0,
-        vol: (0..np).map(|a| m[a] / rho[a]).collect(),
-        c: vec![20.0; np],
-        te: vec![0.0; np],
-        iflag: vec![1; np],
-        acc: vec![SVector::zeros(); np],
-        rdot: vec![0.0; np],
-        tedot: vec![0.0; np],
-        xcor: vec![SVector::zeros(); np],
-        tau: vec![SMatrix::zeros(); np],
-        x,
-        v,
-        rho,
-        p,
-        m,
-    }
+    common::fluid_state(x, v, rho, m, p, 20.0)
 }
 
 #[test]

@@ -98,3 +98,35 @@ pub fn hydrostatic_walls(dir: &Path, g: &sphysics::gen::Generated, dim: sphysics
     }
     start.write(&dir.join("IPART")).unwrap();
 }
+
+/// A state of fluid particles only (no boundary), at rest in the rates, with sound speed `c`,
+/// zero thermal energy and zero SPS stress, for tests that drive the pair pass directly.
+pub fn fluid_state<const D: usize>(
+    x: Vec<nalgebra::SVector<f64, D>>,
+    v: Vec<nalgebra::SVector<f64, D>>,
+    rho: Vec<f64>,
+    m: Vec<f64>,
+    p: Vec<f64>,
+    c: f64,
+) -> sphysics::solver::State<D> {
+    use nalgebra::{SMatrix, SVector};
+    let np = x.len();
+    sphysics::solver::State {
+        nb: 0,
+        nbf: 0,
+        vol: (0..np).map(|a| m[a] / rho[a]).collect(),
+        c: vec![c; np],
+        te: vec![0.0; np],
+        iflag: vec![1; np],
+        acc: vec![SVector::zeros(); np],
+        rdot: vec![0.0; np],
+        tedot: vec![0.0; np],
+        xcor: vec![SVector::zeros(); np],
+        tau: vec![SMatrix::zeros(); np],
+        x,
+        v,
+        rho,
+        p,
+        m,
+    }
+}
