@@ -377,6 +377,21 @@ fn solver_rows(c: &FixtureCase, stage: Stage, work: &Path, tol: &Tolerances) -> 
 /// Runs the suite.
 pub fn run_suite(o: &SuiteOptions, mut progress: impl FnMut(&str)) -> Result<Vec<Row>> {
     let mut rows = Vec::new();
+    // The profiles the chosen stages use, looked up once.
+    let profile = |name: &str, used: bool| -> Result<Tolerances> {
+        if used {
+            o.tolerances.profile(Path::new("tolerances"), name)
+        } else {
+            Ok(Tolerances::default())
+        }
+    };
+    let step = profile(
+        "step",
+        o.stages
+            .iter()
+            .any(|s| !matches!(s, Stage::Gen | Stage::Short)),
+    )?;
+    let short = profile("short", o.stages.contains(&Stage::Short))?;
     for c in discover(&o.fixtures) {
         if !o.only.is_empty() && !o.only.iter().any(|s| c.name.contains(s.as_str())) {
             continue;
@@ -391,15 +406,8 @@ pub fn run_suite(o: &SuiteOptions, mut progress: impl FnMut(&str)) -> Result<Vec
                     }
                     gen_rows(&c, &work)
                 }
-                _ => {
-                    let profile = if stage == Stage::Short {
-                        "short"
-                    } else {
-                        "step"
-                    };
-                    let tol = o.tolerances.profile(Path::new("tolerances"), profile)?;
-                    solver_rows(&c, stage, &work, &tol)
-                }
+                Stage::Short => solver_rows(&c, stage, &work, &short),
+                _ => solver_rows(&c, stage, &work, &step),
             };
             rows.extend(new);
         }

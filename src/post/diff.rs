@@ -402,11 +402,9 @@ pub fn field_stats(
     let (mut max_abs, mut sum, mut sum2, mut worst) = (0.0f64, 0.0, 0.0, range.start);
     for i in range.clone() {
         let d = a[i] - b[i];
-        if d.abs() > max_abs || (max_abs == 0.0 && i == range.start) {
-            if d.abs() > max_abs {
-                worst = i;
-            }
-            max_abs = max_abs.max(d.abs());
+        if d.abs() > max_abs {
+            max_abs = d.abs();
+            worst = i;
         }
         sum += d.abs();
         sum2 += d * d;
