@@ -192,6 +192,36 @@ pub enum Command {
         #[arg(long)]
         plot: bool,
     },
+    /// Rough-flume statistics (Gabreil et al. 2022, ROUGH_CHANNEL_MODEL.md §6 and §8): time
+    /// averages over a window of velocity, SPS, viscous and resolved Reynolds stress and
+    /// pressure on (z, y) bins spanning the periodic length; the centreline profiles against the
+    /// log law and ρ g S0 (H − z); cross-section maps; the lateral bed shear at the crest; the
+    /// bulk velocity Ū(t); the momentum balance D1 and the wall/bed partition D3. Writes CSV
+    /// tables, summary.json/summary.md and SVG plots.
+    Stats {
+        /// The run folder (INDAT with the rough-channel block, PART frames, DT,
+        /// FLUME_FORCES).
+        #[arg(default_value = ".")]
+        dir: PathBuf,
+        /// Start of the averaging window (s).
+        #[arg(long, default_value_t = 3.0)]
+        from: f64,
+        /// End of the averaging window (s).
+        #[arg(long, default_value_t = 6.0)]
+        to: f64,
+        /// Bin size Δ in y and z (m); default 5/3 dx (2.5 mm at dx = 1.5 mm).
+        #[arg(long)]
+        bin: Option<f64>,
+        /// The short window of the cross-section maps, at the end of the window (s).
+        #[arg(long, default_value_t = 0.2)]
+        map_window: f64,
+        /// Output folder (default DIR/stats).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Do not draw the SVG plots.
+        #[arg(long)]
+        no_plots: bool,
+    },
     /// The speed/accuracy trade: run a case in families that vary one thing (resolution,
     /// kernel, integrator, density-filter cadence, kernel correction), measure CPU seconds and
     /// the error against the finest run, and write a Markdown table, a Pareto plot and a
@@ -843,6 +873,31 @@ pub fn run(cli: Cli) -> Result<i32> {
             output,
             plot,
         } => run_probe(&dir, points, line, plane, &eta, output, plot),
+        Command::Stats {
+            dir,
+            from,
+            to,
+            bin,
+            map_window,
+            output,
+            no_plots,
+        } => {
+            let out = output.unwrap_or_else(|| dir.join("stats"));
+            let o = crate::post::stats::StatsOptions {
+                dir,
+                from,
+                to,
+                bin,
+                map_window,
+                out: out.clone(),
+                plots: !no_plots,
+            };
+            let st = crate::post::stats::compute(&o)?;
+            let files = st.write(&out, o.plots)?;
+            print!("{}", st.summary_markdown());
+            eprintln!("{} files written to {}", files.len(), out.display());
+            Ok(0)
+        }
         Command::Tradeoff {
             case,
             dim,

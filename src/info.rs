@@ -106,6 +106,7 @@ pub fn option_name(record: &str, v: i32) -> &'static str {
         ("i_viscos", 1) => "artificial",
         ("i_viscos", 2) => "laminar",
         ("i_viscos", 3) => "laminar + SPS",
+        ("i_viscos", 4) => "laminar + mixing-length SPS",
         ("i_bc", 1) => "repulsive (Monaghan)",
         ("i_bc", 2) => "dynamic (Dalrymple)",
         ("lattice", 1) => "SC",
@@ -512,6 +513,27 @@ pub fn render(s: &Summary) -> String {
                 "INDAT records 48-{}: {}",
                 47 + d.extra.len(),
                 v.join(", ")
+            );
+        }
+        if let Ok(Some(r)) = d.rough_channel(std::path::Path::new("INDAT")) {
+            let _ = writeln!(
+                o,
+                "rough channel: g = ({}, {}, {})  S0 = {}  H = {}  B = {}  mixing = {}  \
+                 kappa = {}  D = {}  h_d = {}  Cd = {}  k = {}  drag variant = {}  sampling = {}",
+                r.gravity[0],
+                r.gravity[1],
+                r.gravity[2],
+                r.slope,
+                r.depth,
+                r.width,
+                r.mixing,
+                r.kappa,
+                r.diameter,
+                r.h_d,
+                r.c_d,
+                r.k,
+                r.drag,
+                r.sampling
             );
         }
     }

@@ -922,7 +922,11 @@ fn every_answered_question_has_its_wording() {
     unique.sort();
     unique.dedup();
     assert_eq!(unique.len(), ids.len(), "duplicate ids");
-    assert_eq!(ids.len(), 120);
+    assert_eq!(
+        ids.len(),
+        128,
+        "120 of SPHysicsgen and 8 of the mixing-length SPS and the flume"
+    );
     assert_eq!(question_text("nonsense", Dim::Two), None);
     assert_eq!(
         question_text("box.dims", Dim::Three),

@@ -1,6 +1,6 @@
 //! Bit-identity guard: the FNV-1a hashes of every file the solver writes for three short runs
 //! (case 1 early: artificial viscosity; V3 early: laminar + SPS; C2 early: kernel-gradient
-//! correction) are pinned. New physics that a case does not select (the rough-channel model of
+//! correction) and of the 3D tank at rest to 0.1 s are pinned. New physics that a case does not select (the rough-channel model of
 //! issue 5, repulsive walls, moving bodies, ...) must leave these bytes unchanged; a deliberate
 //! change of the plain solver updates `tests/golden_outputs.txt` with
 //! `SPHYSICS_BLESS=1 cargo test --release --test golden_outputs`.
@@ -21,9 +21,14 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 }
 
 fn hashes(case: &Path, tag: &str) -> Vec<String> {
-    let (_, dir) = common::generate_into(case, Dim::Two, tag);
+    hashes_with(case, tag, Dim::Two, None)
+}
+
+fn hashes_with(case: &Path, tag: &str, dim: Dim, tmax: Option<f64>) -> Vec<String> {
+    let (_, dir) = common::generate_into(case, dim, tag);
     run(&RunOptions {
         dir: dir.clone(),
+        tmax,
         ..Default::default()
     })
     .unwrap();
@@ -63,6 +68,14 @@ fn plain_solver_outputs_are_unchanged() {
     got.extend(hashes(
         &f.join("sphysics2d_options/C2/case/C2_early.txt"),
         "c2_early",
+    ));
+    // 3D: the tank at rest to 0.1 s (its hashes were first taken with the solver as it was
+    // before the rough-channel model, whose drag and tilted gravity live in the 3D run loop).
+    got.extend(hashes_with(
+        Path::new("tests/tank_3d.txt"),
+        "tank3d_0.1s",
+        Dim::Three,
+        Some(0.1),
     ));
     let golden = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden_outputs.txt");
     let text = got.join("\n") + "\n";

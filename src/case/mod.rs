@@ -39,6 +39,8 @@ pub struct Case {
     pub viscosity: i32,
     /// alpha (artificial) or kinematic viscosity. SPHysics: `viscos_val`.
     pub viscos_val: f64,
+    /// The mixing-length answers (viscosity 4 only; no SPHysics equivalent).
+    pub mixing: Option<MixingSpec>,
     /// Vorticity output (1 = yes). SPHysics: `i_vort`.
     pub vorticity: i32,
     /// 1 Tait, 2 ideal gas, 3 Morris. SPHysics: `i_EoS`.
@@ -131,6 +133,69 @@ pub enum Geometry {
     Beach(BeachGeometry),
     /// Particles read from `INI_POS_VEL` (2D only).
     External,
+    /// The periodic rough-bed flume of Gabreil et al. (2022) (geometry 4, 3D only; no
+    /// SPHysics equivalent).
+    Flume(FlumeGeometry),
+}
+
+/// The mixing-length SPS answers (`viscosity` = 4): ROUGH_CHANNEL_MODEL.md §3.2.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MixingSpec {
+    /// 1 directional (default), 2 isotropic (A1), 3 anisotropic (A2), 4 bed only (A3).
+    pub variant: i32,
+    /// Von Kármán's κ (an answer of 0 means 0.40).
+    pub kappa: f64,
+}
+
+/// Answers of the rough flume geometry (geometry 4): a periodic open channel with a
+/// dynamic-boundary bed at z = 0 and side walls at y = 0 and y = B, driven by gravity tilted by
+/// the bed slope (ROUGH_CHANNEL_MODEL.md §5.3; paper axes (x, y, z) = our (x, z, y)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlumeGeometry {
+    /// Periodic length L, width B, depth H above the numerical bed (m).
+    pub l: [f64; 3],
+    /// Lattice spacing dx = dy = dz (m).
+    pub dx: f64,
+    /// Bed slope S0 = tan θ.
+    pub slope: f64,
+    /// Initial bulk velocity Ū (m/s) of the power law U = U_max (z/H)^(1/m).
+    pub u_bulk: f64,
+    /// Power-law exponent m (U_max = Ū (m + 1)/m).
+    pub m: f64,
+    /// The roughness layer (None when D or h_d is 0).
+    pub roughness: Option<RoughnessSpec>,
+    /// Measured values for the statistics (zeros when unknown).
+    pub reference: FlumeReference,
+}
+
+/// The roughness-drag answers: ROUGH_CHANNEL_MODEL.md §4.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RoughnessSpec {
+    /// Sphere diameter D (m).
+    pub diameter: f64,
+    /// Crest height h_d above the numerical bed (m).
+    pub h_d: f64,
+    /// Drag coefficient C_d.
+    pub c_d: f64,
+    /// Bed/wall ratio k (an answer ≤ 0 means the default 1 + √(1 − 2H/B)).
+    pub k: f64,
+    /// 0 default, 1 full speed (B1), 2 resolved spheres (B2), 3 no wall drag (B3).
+    pub variant: i32,
+    /// 0 a_f sampled at the particle, 1 averaged over its layer (dx).
+    pub sampling: i32,
+}
+
+/// Measured flume values used by `sphysics stats` (Table 1 of the paper).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FlumeReference {
+    /// Experimental datum y0 above the numerical bed (m).
+    pub datum: f64,
+    /// Bulk velocity Ū (m/s).
+    pub u_bulk: f64,
+    /// Shear velocity u* (m/s).
+    pub u_star: f64,
+    /// Log-law roughness k_s (m).
+    pub k_s: f64,
 }
 
 /// Answers of the BOX geometry.
@@ -374,6 +439,7 @@ impl Geometry {
         match self {
             Geometry::Box(b) => Some(b.d),
             Geometry::Beach(b) => Some(b.d),
+            Geometry::Flume(f) => Some([f.dx; 3]),
             Geometry::External => None,
         }
     }
@@ -383,6 +449,7 @@ impl Geometry {
         match self {
             Geometry::Box(b) => Some(b.l),
             Geometry::Beach(b) => Some(b.l),
+            Geometry::Flume(f) => Some(f.l),
             Geometry::External => None,
         }
     }

@@ -168,14 +168,20 @@ const ALGORITHMS: &[i32] = &[1, 2, 3, 4];
 const FILTERS: &[i32] = &[0, 1, 2];
 /// `i_kernelcorrection`.
 const CORRECTIONS: &[i32] = &[0, 1, 2];
-/// `i_viscos`.
-const VISCOSITIES: &[i32] = &[1, 2, 3];
+/// `i_viscos` (4, the mixing-length SPS, is ours).
+const VISCOSITIES: &[i32] = &[1, 2, 3, 4];
+/// Mixing-length distributions (viscosity 4).
+const MIXINGS: &[i32] = &[1, 2, 3, 4];
+/// Roughness-drag variants (flume).
+const DRAGS: &[i32] = &[0, 1, 2, 3];
 /// `i_EoS`.
 const EOS: &[i32] = &[1, 2, 3];
 /// `iBC`.
 const BCS: &[i32] = &[1, 2];
-/// `i_geometry`.
+/// `i_geometry` in SPHysicsgen_2D.
 const GEOMETRIES: &[i32] = &[1, 2, 3];
+/// `i_geometry` in SPHysicsgen_3D (4, the rough flume, is ours).
+const GEOMETRIES_3D: &[i32] = &[1, 2, 3, 4];
 /// `lattice`.
 const LATTICES: &[i32] = &[1, 2];
 /// Obstacle shape.
@@ -340,6 +346,20 @@ const Q_TVD: &str = "Use TVD, slope limiter (iTVD, beta_lim)";
 const Q_COMPILER: &str =
     "Which compiler is desired (1 gfortran, 2 ifort, 3 win_ifort/CVF, 4 Silverfrost FTN95)";
 const Q_PRECISION: &str = "Precision of XYZ variables (1 Single, 2 Double)";
+const Q_MIXING: &str = "Mixing-length SPS: distribution (1 directional, 2 isotropic, \
+                        3 anisotropic, 4 bed only), kappa (0 = 0.40)";
+const Q_FLUME_DIMS: &str = "Rough flume: periodic length L, width B, depth H";
+const Q_FLUME_DX: &str = "Rough flume: particle spacing dx";
+const Q_FLUME_SLOPE: &str = "Rough flume: bed slope S0";
+const Q_FLUME_VELOCITY: &str =
+    "Rough flume: initial bulk velocity and power-law exponent m (U = Umax (z/H)^(1/m))";
+const Q_FLUME_ROUGHNESS: &str =
+    "Rough flume: roughness sphere diameter D and crest height h_d (0 0 = smooth bed)";
+const Q_FLUME_DRAG: &str = "Rough flume: drag coefficient Cd, bed/wall ratio k (0 = default), \
+                            drag variant (0 default, 1 full speed, 2 resolved, 3 no wall drag), \
+                            sampling (0 at the particle, 1 layer average)";
+const Q_FLUME_REFERENCE: &str = "Rough flume: measured datum y0, bulk velocity, shear \
+                                 velocity u*, roughness ks (0 = unknown)";
 
 /// Every question: stable id, 2D wording, 3D wording (in flow order).
 const QUESTIONS: &[(&str, &str, &str)] = &[
@@ -463,6 +483,14 @@ const QUESTIONS: &[(&str, &str, &str)] = &[
     ("tvd", Q_TVD, Q_TVD),
     ("compiler", Q_COMPILER, Q_COMPILER),
     ("precision", Q_PRECISION, Q_PRECISION),
+    ("mixing", Q_MIXING, Q_MIXING),
+    ("flume.dims", Q_FLUME_DIMS, Q_FLUME_DIMS),
+    ("flume.spacing", Q_FLUME_DX, Q_FLUME_DX),
+    ("flume.slope", Q_FLUME_SLOPE, Q_FLUME_SLOPE),
+    ("flume.velocity", Q_FLUME_VELOCITY, Q_FLUME_VELOCITY),
+    ("flume.roughness", Q_FLUME_ROUGHNESS, Q_FLUME_ROUGHNESS),
+    ("flume.drag", Q_FLUME_DRAG, Q_FLUME_DRAG),
+    ("flume.reference", Q_FLUME_REFERENCE, Q_FLUME_REFERENCE),
 ];
 
 /// The wording of question `id` (an [`Answer::question`]) in the `dim` flow, or None for an
@@ -709,6 +737,7 @@ impl<'o> Parser<'o> {
             kernel_correction: 0,
             viscosity: 0,
             viscos_val: 0.0,
+            mixing: None,
             vorticity: 0,
             eos: 0,
             h_swl: 0.0,
@@ -743,6 +772,7 @@ impl<'o> Parser<'o> {
         c.geometry = match geometry {
             1 => Geometry::Box(self.box_geometry(&c)?),
             2 => Geometry::Beach(self.beach_geometry(&c)?),
+            4 => Geometry::Flume(self.flume_geometry(&c)?),
             _ => Geometry::External,
         };
         self.run_control(&mut c)?;
@@ -795,7 +825,207 @@ impl<'o> Parser<'o> {
     fn viscosity(&mut self, c: &mut Case) -> Result<()> {
         c.viscosity = self.code("viscosity", VISCOSITIES, "viscosity")?.value;
         c.viscos_val = self.real("viscos_val")?;
+        if c.viscosity == 4 {
+            c.mixing = Some(self.mixing()?);
+        }
         Ok(())
+    }
+
+    /// mixing (viscosity 4 only): distribution and κ.
+    fn mixing(&mut self) -> Result<super::MixingSpec> {
+        let a = self.ask("mixing", &[("variant", Kind::Int), ("kappa", Kind::Real)])?;
+        let variant = a.int(0);
+        if !MIXINGS.contains(&variant) {
+            return Err(Error::parse(
+                self.loc(&a.items[0]),
+                format!("{Q_MIXING} [variant]"),
+                list_codes(MIXINGS),
+                variant.to_string(),
+            ));
+        }
+        let kappa = a.real(1);
+        if !(0.0..1.0).contains(&kappa) {
+            return Err(Error::parse(
+                self.loc(&a.items[1]),
+                format!("{Q_MIXING} [kappa]"),
+                "0 ≤ kappa < 1 (0 means 0.40)",
+                kappa.to_string(),
+            ));
+        }
+        Ok(super::MixingSpec {
+            variant,
+            kappa: if kappa == 0.0 {
+                crate::solver::rough::KAPPA
+            } else {
+                kappa
+            },
+        })
+    }
+
+    /// ROUGH FLUME (geometry 4, 3D only): dims, spacing, slope, velocity, roughness, drag,
+    /// reference.
+    fn flume_geometry(&mut self, c: &Case) -> Result<super::FlumeGeometry> {
+        let positive = |p: &Self, it: &Item, what: String, v: f64| -> Result<()> {
+            if v > 0.0 && v.is_finite() {
+                Ok(())
+            } else {
+                Err(Error::parse(
+                    p.loc(it),
+                    what,
+                    "a positive value",
+                    v.to_string(),
+                ))
+            }
+        };
+        let a = self.ask(
+            "flume.dims",
+            &[("L", Kind::Real), ("B", Kind::Real), ("H", Kind::Real)],
+        )?;
+        let l = [a.real(0), a.real(1), a.real(2)];
+        for (k, n) in ["L", "B", "H"].iter().enumerate() {
+            positive(self, &a.items[k], format!("{Q_FLUME_DIMS} [{n}]"), l[k])?;
+        }
+        let a = self.ask("flume.spacing", &[("dx", Kind::Real)])?;
+        let dx = a.real(0);
+        positive(self, &a.items[0], Q_FLUME_DX.to_string(), dx)?;
+        let cells = (l[0] / dx) * (l[1] / dx + 4.0) * (l[2] / dx + 4.0);
+        if cells > crate::gen::MAX_PARTICLES {
+            return Err(Error::parse(
+                self.loc(&a.items[0]),
+                Q_FLUME_DX,
+                format!(
+                    "a spacing giving fewer than {:e} particles",
+                    crate::gen::MAX_PARTICLES
+                ),
+                format!("{dx} (about {cells:.3e} particles)"),
+            ));
+        }
+        for (k, n) in ["L", "B", "H"].iter().enumerate() {
+            if l[k] < 3.0 * dx {
+                return Err(Error::parse(
+                    self.loc(&a.items[0]),
+                    Q_FLUME_DX,
+                    format!("at most {n}/3 = {} (three particles across)", l[k] / 3.0),
+                    dx.to_string(),
+                ));
+            }
+        }
+        let a = self.ask("flume.slope", &[("S0", Kind::Real)])?;
+        let slope = a.real(0);
+        if slope.is_nan() || slope.abs() >= 1.0 {
+            return Err(Error::parse(
+                self.loc(&a.items[0]),
+                Q_FLUME_SLOPE,
+                "|S0| < 1",
+                slope.to_string(),
+            ));
+        }
+        let a = self.ask("flume.velocity", &[("U", Kind::Real), ("m", Kind::Real)])?;
+        let (u_bulk, m) = (a.real(0), a.real(1));
+        if !u_bulk.is_finite() {
+            return Err(Error::parse(
+                self.loc(&a.items[0]),
+                format!("{Q_FLUME_VELOCITY} [U]"),
+                "a finite velocity",
+                u_bulk.to_string(),
+            ));
+        }
+        positive(self, &a.items[1], format!("{Q_FLUME_VELOCITY} [m]"), m)?;
+        let a = self.ask("flume.roughness", &[("D", Kind::Real), ("h_d", Kind::Real)])?;
+        let (diameter, h_d) = (a.real(0), a.real(1));
+        let roughness = if diameter == 0.0 && h_d == 0.0 {
+            None
+        } else {
+            positive(
+                self,
+                &a.items[0],
+                format!("{Q_FLUME_ROUGHNESS} [D]"),
+                diameter,
+            )?;
+            if !(h_d > 0.0 && h_d < diameter && h_d < l[2]) {
+                return Err(Error::parse(
+                    self.loc(&a.items[1]),
+                    format!("{Q_FLUME_ROUGHNESS} [h_d]"),
+                    format!("0 < h_d < D = {diameter} and h_d < H = {}", l[2]),
+                    h_d.to_string(),
+                ));
+            }
+            let a = self.ask(
+                "flume.drag",
+                &[
+                    ("Cd", Kind::Real),
+                    ("k", Kind::Real),
+                    ("variant", Kind::Int),
+                    ("sampling", Kind::Int),
+                ],
+            )?;
+            let sampling = a.int(3);
+            if sampling != 0 && sampling != 1 {
+                return Err(Error::parse(
+                    self.loc(&a.items[3]),
+                    format!("{Q_FLUME_DRAG} [sampling]"),
+                    "0 or 1",
+                    sampling.to_string(),
+                ));
+            }
+            let c_d = a.real(0);
+            if !(c_d >= 0.0 && c_d.is_finite()) {
+                return Err(Error::parse(
+                    self.loc(&a.items[0]),
+                    format!("{Q_FLUME_DRAG} [Cd]"),
+                    "Cd ≥ 0",
+                    c_d.to_string(),
+                ));
+            }
+            let variant = a.int(2);
+            if !DRAGS.contains(&variant) {
+                return Err(Error::parse(
+                    self.loc(&a.items[2]),
+                    format!("{Q_FLUME_DRAG} [variant]"),
+                    list_codes(DRAGS),
+                    variant.to_string(),
+                ));
+            }
+            Some(super::RoughnessSpec {
+                diameter,
+                h_d,
+                c_d,
+                k: a.real(1),
+                variant,
+                sampling,
+            })
+        };
+        let r = self.reals("flume.reference", ["y0", "U", "u*", "ks"])?;
+        if c.lattice != 1 {
+            return Err(Error::parse(
+                Location::new(self.rd.file(), self.line_of("lattice")),
+                Q_LATTICE,
+                "1 (SC) with the rough flume",
+                c.lattice.to_string(),
+            ));
+        }
+        if c.bc != 2 {
+            return Err(Error::parse(
+                Location::new(self.rd.file(), self.line_of("bc")),
+                Q_BC,
+                "2 (dynamic boundaries) with the rough flume",
+                c.bc.to_string(),
+            ));
+        }
+        Ok(super::FlumeGeometry {
+            l,
+            dx,
+            slope,
+            u_bulk,
+            m,
+            roughness,
+            reference: super::FlumeReference {
+                datum: r[0],
+                u_bulk: r[1],
+                u_star: r[2],
+                k_s: r[3],
+            },
+        })
     }
 
     /// bc, visc_wall | ndt_DBCPerform.
@@ -824,7 +1054,12 @@ impl<'o> Parser<'o> {
 
     /// geometry, lattice. Returns the geometry code.
     fn geometry_choice(&mut self, c: &mut Case) -> Result<i32> {
-        let g = self.code("geometry", GEOMETRIES, "geometry")?;
+        let codes = if self.three() {
+            GEOMETRIES_3D
+        } else {
+            GEOMETRIES
+        };
+        let g = self.code("geometry", codes, "geometry")?;
         if g.value == 3 && self.three() {
             return Err(Error::Unsupported {
                 location: g.loc,

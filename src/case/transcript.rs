@@ -700,6 +700,15 @@ pub const ECHOES: &[(&str, &[EchoLine])] = &[
     ("tvd", &[("iTVD, beta_lim ", &[I, R4])]),
     ("compiler", INT),
     ("precision", INT),
+    // sphysics-rs answers (the mixing-length SPS and the rough flume), echoed in REAL(8).
+    ("mixing", &[("", &[I, R8])]),
+    ("flume.dims", REAL8),
+    ("flume.spacing", REAL8),
+    ("flume.slope", REAL8),
+    ("flume.velocity", REAL8),
+    ("flume.roughness", REAL8),
+    ("flume.drag", &[("", &[R8, R8, I, I])]),
+    ("flume.reference", REAL8),
 ];
 
 /// Fixed lines SPHysicsgen prints right after an answer, under a condition.
@@ -859,6 +868,7 @@ pub fn entries(case: &Case) -> Vec<Entry> {
             Geometry::Box(_) => 1,
             Geometry::Beach(_) => 2,
             Geometry::External => 3,
+            Geometry::Flume(_) => 4,
         },
         viscosity: case.viscosity,
         algorithm: case.algorithm,

@@ -9,6 +9,7 @@
 
 mod beach3d;
 mod fill;
+pub mod flume;
 pub(crate) mod normals;
 mod objects;
 mod walls;
@@ -18,7 +19,7 @@ use crate::error::{Error, Location, Result};
 use crate::fortran::ld_write::Dialect;
 use crate::io::floating::FloatingBodies;
 use crate::io::gate::Gate;
-use crate::io::indat::{ExtraRecord, Indat};
+use crate::io::indat::{ExtraRecord, Indat, RoughChannel};
 use crate::io::matlabin::Matlabin;
 use crate::io::obstacle::Obstacle;
 use crate::io::part::Particles;
@@ -324,6 +325,8 @@ pub fn generate(case: &Case) -> Result<Generated> {
     };
     let mut excl = fill::Exclusions::default();
     let mut beach_bed = None;
+    let (no_obstacles, no_wavemakers, no_gates, no_bodies) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let (obstacles, wavemakers, gates, bodies) = match &case.geometry {
         Geometry::Box(g) => {
             walls::box_walls(&mut bld, &c, g, &mut log);
@@ -346,6 +349,10 @@ pub fn generate(case: &Case) -> Result<Generated> {
                 walls::beach_walls(&mut bld, &c, g, &mut log)
             });
             (&g.obstacles, &g.wavemakers, &g.gates, &g.bodies)
+        }
+        Geometry::Flume(f) => {
+            flume::walls(&mut bld, &c, f, &mut log);
+            (&no_obstacles, &no_wavemakers, &no_gates, &no_bodies)
         }
         Geometry::External => return Err(unsupported(case, "the external geometry")),
     };
@@ -663,6 +670,18 @@ pub fn generate(case: &Case) -> Result<Generated> {
             }
             (true, last)
         }
+        Geometry::Flume(f) => {
+            // Every wall and bed particle below the water gets the hydrostatic density.
+            let ztop = flume::fluid(&mut bld, &c, f);
+            let big = f64::MAX;
+            (
+                true,
+                Some(FilledRegion {
+                    min: [-big; 3],
+                    max: [big, big, ztop],
+                }),
+            )
+        }
         Geometry::External => unreachable!("refused above"),
     };
     boundary_density(&mut bld, &c, nb, nbfm, correct_pb, last_region.as_ref());
@@ -744,8 +763,67 @@ fn boundary_density(
     }
 }
 
+/// The rough-channel INDAT block of a case that uses the mixing-length SPS or the flume.
+pub fn rough_channel(case: &Case) -> Option<RoughChannel> {
+    let mixing = case.mixing.map_or(0, |m| m.variant);
+    let kappa = case.mixing.map_or(crate::solver::rough::KAPPA, |m| m.kappa);
+    let g = f64::from(G);
+    match &case.geometry {
+        Geometry::Flume(f) => {
+            let width = flume::FlumeLattice::of(f).width(f.dx);
+            let theta = f.slope.atan();
+            let r = f.roughness;
+            Some(RoughChannel {
+                gravity: [g * theta.sin(), 0.0, -g * theta.cos()],
+                slope: f.slope,
+                depth: f.l[2],
+                width,
+                mixing,
+                kappa,
+                diameter: r.map_or(0.0, |r| r.diameter),
+                h_d: r.map_or(0.0, |r| r.h_d),
+                c_d: r.map_or(0.0, |r| r.c_d),
+                k: r.map_or(0.0, |r| {
+                    if r.k > 0.0 {
+                        r.k
+                    } else {
+                        crate::solver::rough::Roughness::default_k(f.l[2], width)
+                    }
+                }),
+                drag: r.map_or(0, |r| r.variant),
+                datum: f.reference.datum,
+                u_bulk: f.reference.u_bulk,
+                u_star: f.reference.u_star,
+                k_s: f.reference.k_s,
+                sampling: r.map_or(0, |r| r.sampling),
+            })
+        }
+        _ if mixing > 0 => Some(RoughChannel {
+            gravity: [0.0, 0.0, -g],
+            depth: case.h_swl,
+            width: if case.dim == Dim::Three {
+                case.geometry.extent().map_or(0.0, |l| l[1])
+            } else {
+                0.0
+            },
+            mixing,
+            kappa,
+            ..Default::default()
+        }),
+        _ => None,
+    }
+}
+
 fn make_indat(case: &Case, c: &Consts, np: usize, nb: usize, nbf: usize) -> Indat {
-    let l = case.geometry.extent().unwrap_or_default();
+    let mut l = case.geometry.extent().unwrap_or_default();
+    if let Geometry::Flume(f) = &case.geometry {
+        let lat = flume::FlumeLattice::of(f);
+        l = [
+            lat.nx as f64 * f.dx,
+            lat.width(f.dx),
+            (lat.nz + 4) as f64 * f.dx,
+        ];
+    }
     let d = c.d;
     let h = (case.h_coefficient as f32 as f64 * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
         as f32;
@@ -753,6 +831,7 @@ fn make_indat(case: &Case, c: &Consts, np: usize, nb: usize, nbf: usize) -> Inda
     let periodic = match &case.geometry {
         Geometry::Box(b) => b.periodic,
         Geometry::Beach(b) => b.periodic,
+        Geometry::Flume(_) => [1, 0, 0],
         Geometry::External => [0; 3],
     };
     Indat {
@@ -824,17 +903,24 @@ fn make_indat(case: &Case, c: &Consts, np: usize, nb: usize, nbf: usize) -> Inda
             case.ndt_dbc_perform
         },
         // SPHysicsgen_3D writes six more REAL(8) records; the real file holds 0, -1, 0, 0, 0,
-        // 0 and the guide does not say what they are, so we write those values.
-        extra: if three {
-            [0.0, -1.0, 0.0, 0.0, 0.0, 0.0]
-                .iter()
-                .map(|&v| ExtraRecord {
-                    value: v,
-                    text: crate::fortran::ld_write::r8(v),
-                })
-                .collect()
-        } else {
-            Vec::new()
+        // 0 and the guide does not say what they are, so we write those values. The
+        // rough-channel block follows when the case uses it.
+        extra: {
+            let mut e: Vec<ExtraRecord> = if three {
+                [0.0, -1.0, 0.0, 0.0, 0.0, 0.0]
+                    .iter()
+                    .map(|&v| ExtraRecord {
+                        value: v,
+                        text: crate::fortran::ld_write::r8(v),
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            if let Some(r) = rough_channel(case) {
+                e.extend(r.records());
+            }
+            e
         },
         dialect: if three {
             Dialect::Legacy

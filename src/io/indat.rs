@@ -146,6 +146,7 @@ impl Indat {
             d.extra.push(ExtraRecord { value, text: raw });
         }
         d.check(file)?;
+        d.rough_channel(file)?;
         Ok((d, r.take_warnings()))
     }
 
@@ -199,6 +200,211 @@ impl Indat {
             return bad(1, "a kernel code 1, 2, 3 or 5", self.i_kernel.to_string());
         }
         Ok(())
+    }
+}
+
+/// First record of the rough-channel block that sphysics-rs appends to INDAT (after the six
+/// records SPHysicsgen_3D writes, or after record 47 in 2D): the year of Gabreil et al.
+pub const ROUGH_BLOCK_TAG: f64 = 2022.0;
+
+/// The rough-channel block appended to INDAT for a case with the mixing-length SPS
+/// (`i_viscos` = 4) or the rough flume geometry (ROUGH_CHANNEL_MODEL.md). Legacy files do
+/// not have it and read as before; SPHysics has no equivalent. Axes are ours: x streamwise,
+/// y lateral (side walls at y = 0 and y = `width`), z vertical (numerical bed at z = 0).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RoughChannel {
+    /// Gravity vector (m/s²), tilted by the bed slope in a flume. SPHysics: `g` (a scalar).
+    pub gravity: [f64; 3],
+    /// Bed slope S0 (tan θ).
+    pub slope: f64,
+    /// Depth H above the numerical bed (m): the mixing-length depth.
+    pub depth: f64,
+    /// Channel width B (m); 0 = no side walls (2D).
+    pub width: f64,
+    /// Mixing-length distribution: 0 none (the case's `i_viscos` is not 4), 1 directional,
+    /// 2 isotropic (A1), 3 anisotropic (A2), 4 bed only (A3).
+    pub mixing: i32,
+    /// Von Kármán's κ.
+    pub kappa: f64,
+    /// Roughness sphere diameter D (m); 0 = no roughness drag.
+    pub diameter: f64,
+    /// Crest height h_d above the numerical bed (m).
+    pub h_d: f64,
+    /// Drag coefficient C_d (0 = no drag).
+    pub c_d: f64,
+    /// Bed/wall ratio k of the division lines.
+    pub k: f64,
+    /// Drag variant: 0 the default, 1 full speed (B1), 2 resolved spheres (B2), 3 no wall
+    /// drag (B3).
+    pub drag: i32,
+    /// Experimental datum above the numerical bed, y0 (m): ŷ = (z − y0)/(H − y0).
+    pub datum: f64,
+    /// Measured bulk velocity Ū (m/s), 0 if unknown.
+    pub u_bulk: f64,
+    /// Measured shear velocity u* (m/s), 0 if unknown.
+    pub u_star: f64,
+    /// Nikuradse roughness k_s of the log-law fit (m), 0 if unknown.
+    pub k_s: f64,
+    /// Drag sampling: 0 a_f at the particle, 1 a_f averaged over the particle's layer.
+    pub sampling: i32,
+}
+
+impl RoughChannel {
+    /// Number of records in the block, the tag included.
+    pub const RECORDS: usize = 19;
+    /// Record names, in file order after the tag.
+    pub const NAMES: [&'static str; 18] = [
+        "gx", "gy", "gz", "slope", "depth", "width", "mixing", "kappa", "diameter", "h_d", "c_d",
+        "k", "drag", "datum", "u_bulk", "u_star", "k_s", "sampling",
+    ];
+
+    fn values(&self) -> [f64; Self::RECORDS] {
+        let g = self.gravity;
+        [
+            ROUGH_BLOCK_TAG,
+            g[0],
+            g[1],
+            g[2],
+            self.slope,
+            self.depth,
+            self.width,
+            f64::from(self.mixing),
+            self.kappa,
+            self.diameter,
+            self.h_d,
+            self.c_d,
+            self.k,
+            f64::from(self.drag),
+            self.datum,
+            self.u_bulk,
+            self.u_star,
+            self.k_s,
+            f64::from(self.sampling),
+        ]
+    }
+
+    /// The block as INDAT records (REAL(8), list-directed, like SPHysicsgen_3D's six).
+    pub fn records(&self) -> Vec<ExtraRecord> {
+        self.values()
+            .iter()
+            .map(|&v| ExtraRecord {
+                value: v,
+                text: ld_write::r8(v),
+            })
+            .collect()
+    }
+
+    /// τ_b = ρ0 g (H − h_d) S0, the bed-shear scale (Pa).
+    pub fn tau_b(&self, rho0: f64) -> f64 {
+        let g =
+            (self.gravity[0].powi(2) + self.gravity[1].powi(2) + self.gravity[2].powi(2)).sqrt();
+        rho0 * g * (self.depth - self.h_d) * self.slope
+    }
+}
+
+impl Indat {
+    /// How many records after the 47th SPHysicsgen itself writes: six in 3D, none in 2D.
+    pub fn legacy_extra(&self) -> usize {
+        if self.dim() == Dim::Three {
+            6
+        } else {
+            0
+        }
+    }
+
+    /// The rough-channel block, if the file has one (`file` names it in errors).
+    pub fn rough_channel(&self, file: &Path) -> Result<Option<RoughChannel>> {
+        let first = self.legacy_extra();
+        if self.extra.len() <= first {
+            return Ok(None);
+        }
+        let rec0 = 47 + first + 1;
+        let rest = &self.extra[first..];
+        let bad = |k: usize, expected: String, found: String| -> Error {
+            Error::parse(
+                Location::new(file, rec0 + k),
+                format!(
+                    "INDAT record {} (rough-channel block{})",
+                    rec0 + k,
+                    if k == 0 {
+                        String::new()
+                    } else {
+                        format!(", {}", RoughChannel::NAMES[k - 1])
+                    }
+                ),
+                expected,
+                found,
+            )
+        };
+        if rest[0].value != ROUGH_BLOCK_TAG {
+            return Err(bad(
+                0,
+                format!("the block tag {ROUGH_BLOCK_TAG} or the end of the file"),
+                rest[0].text.trim().to_string(),
+            ));
+        }
+        if rest.len() != RoughChannel::RECORDS {
+            let k = rest.len().min(RoughChannel::RECORDS);
+            return Err(bad(
+                k.min(RoughChannel::RECORDS - 1),
+                format!("{} records in the block", RoughChannel::RECORDS),
+                format!("{}", rest.len()),
+            ));
+        }
+        let v: Vec<f64> = rest.iter().map(|e| e.value).collect();
+        let int = |k: usize, allowed: std::ops::RangeInclusive<i32>| -> Result<i32> {
+            let x = v[k];
+            if x.fract() != 0.0 || !allowed.contains(&(x as i32)) {
+                return Err(bad(
+                    k,
+                    format!("an integer {}..{}", allowed.start(), allowed.end()),
+                    rest[k].text.trim().to_string(),
+                ));
+            }
+            Ok(x as i32)
+        };
+        let r = RoughChannel {
+            gravity: [v[1], v[2], v[3]],
+            slope: v[4],
+            depth: v[5],
+            width: v[6],
+            mixing: int(7, 0..=4)?,
+            kappa: v[8],
+            diameter: v[9],
+            h_d: v[10],
+            c_d: v[11],
+            k: v[12],
+            drag: int(13, 0..=3)?,
+            datum: v[14],
+            u_bulk: v[15],
+            u_star: v[16],
+            k_s: v[17],
+            sampling: int(18, 0..=1)?,
+        };
+        for (k, x) in v.iter().enumerate() {
+            if !x.is_finite() {
+                return Err(bad(
+                    k,
+                    "a finite number".into(),
+                    rest[k].text.trim().to_string(),
+                ));
+            }
+        }
+        if r.mixing > 0 && r.depth <= 0.0 {
+            return Err(bad(5, "a positive depth H".into(), r.depth.to_string()));
+        }
+        if r.width < 0.0 {
+            return Err(bad(6, "a width B ≥ 0".into(), r.width.to_string()));
+        }
+        if r.c_d > 0.0 && r.diameter > 0.0 {
+            if !(r.h_d > 0.0 && r.h_d < r.diameter) {
+                return Err(bad(10, "0 < h_d < D".into(), r.h_d.to_string()));
+            }
+            if r.k <= 0.0 {
+                return Err(bad(12, "a ratio k > 0".into(), r.k.to_string()));
+            }
+        }
+        Ok(Some(r))
     }
 }
 

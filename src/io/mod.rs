@@ -9,6 +9,7 @@
 pub mod dt;
 pub mod energy;
 pub mod floating;
+pub mod flume_forces;
 pub mod gate;
 pub mod indat;
 pub mod ini_pos_vel;

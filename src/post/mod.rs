@@ -6,4 +6,5 @@ pub mod frames;
 pub mod kinds;
 pub mod plot;
 pub mod probe;
+pub mod stats;
 pub mod vtu;

@@ -7,7 +7,8 @@ use super::filter;
 use super::forces::{self, PassConsts};
 use super::kernel::{CubicSpline, Gaussian, Kernel, Quadratic, Wendland};
 use super::neighbours::{Neighbours, Periodic};
-use super::viscosity::{Artificial, Laminar, LaminarSps, Viscosity};
+use super::rough::{MixingLength, MixingVariant};
+use super::viscosity::{Artificial, Laminar, LaminarMixingSps, LaminarSps, Viscosity};
 use super::State;
 use crate::error::{Error, Location, Result};
 use crate::io::indat::Indat;
@@ -26,6 +27,15 @@ pub trait Physics<const D: usize>: Send + Sync {
     fn mls(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>);
     /// Fluid vorticity, 1 (2D) or 3 (3D) components per particle.
     fn vorticity(&self, s: &State<D>, nl: &Neighbours, per: &Periodic<D>) -> Vec<f64>;
+    /// Velocity gradients (∂u_i/∂x_j) and SPS stress τ/ρ of every particle from the current
+    /// state (zeros for boundary particles; τ is zero for a viscosity without SPS).
+    #[allow(clippy::type_complexity)]
+    fn stress_field(
+        &self,
+        s: &State<D>,
+        nl: &Neighbours,
+        per: &Periodic<D>,
+    ) -> (Vec<SMatrix<f64, D, D>>, Vec<SMatrix<f64, D, D>>);
     /// W(0).
     fn w0(&self) -> f64;
     /// A name for logs: kernel / correction / viscosity.
@@ -60,6 +70,26 @@ impl<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize> Physics<D>
     }
     fn vorticity(&self, s: &State<D>, nl: &Neighbours, per: &Periodic<D>) -> Vec<f64> {
         forces::vorticity::<K, C, D>(s, nl, &self.k, per)
+    }
+    fn stress_field(
+        &self,
+        s: &State<D>,
+        nl: &Neighbours,
+        per: &Periodic<D>,
+    ) -> (Vec<SMatrix<f64, D, D>>, Vec<SMatrix<f64, D, D>>) {
+        let grad = forces::velocity_gradients::<K, C, D>(s, nl, &self.k, per);
+        let tau = grad
+            .iter()
+            .enumerate()
+            .map(|(a, g)| {
+                if V::SPS && a >= s.nb {
+                    self.visc.stress(g, &s.x[a], self.pc.smag, self.pc.blin)
+                } else {
+                    SMatrix::zeros()
+                }
+            })
+            .collect();
+        (grad, tau)
     }
     fn w0(&self) -> f64 {
         self.k.w0()
@@ -121,7 +151,39 @@ fn with_visc<K: Kernel, C: Correction<D>, const D: usize>(
             eta2,
             [names[0], names[1], "laminar + SPS"],
         ),
-        v => return Err(bad(file, 4, "i_viscos", v, "1, 2 or 3")),
+        4 => {
+            let r = d
+                .rough_channel(file)?
+                .filter(|r| r.mixing > 0)
+                .ok_or_else(|| Error::Inconsistent {
+                    location: Location::new(file, 4),
+                    message: "i_viscos = 4 (mixing-length SPS) needs the rough-channel block \
+                              with a mixing-length distribution after the last record"
+                        .into(),
+                })?;
+            let variant = MixingVariant::from_code(r.mixing).expect("checked when read");
+            let spacing2 = d.dx * d.dx + d.dy * d.dy + d.dz * d.dz;
+            mk::<K, C, _, D>(
+                k,
+                LaminarMixingSps {
+                    laminar: lam,
+                    lengths: MixingLength {
+                        depth: r.depth,
+                        width: r.width,
+                        kappa: r.kappa,
+                        variant,
+                    },
+                    z_bed: 0.0,
+                    y_wall: 0.0,
+                    // Δ = √(dx² + dy² + dz²)/3, C_I = 0.0066 (ROUGH_CHANNEL_MODEL.md §3.3).
+                    blin: 2.0 / 3.0 * 0.0066 * spacing2 / 9.0,
+                },
+                pc,
+                eta2,
+                [names[0], names[1], "laminar + mixing-length SPS"],
+            )
+        }
+        v => return Err(bad(file, 4, "i_viscos", v, "1, 2, 3 or 4")),
     })
 }
 

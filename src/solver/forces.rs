@@ -216,6 +216,44 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
     (visc_dt, pairs)
 }
 
+/// Velocity gradients ∂u_i/∂x_j = −Σ_b V_b (v_a − v_b)_i (∇_a W)_j of the active fluid, with
+/// the pass's kernel correction (zeros for boundary and parked particles): the gradients the
+/// SPS stress of the force pass is built from, for post-processing a saved state.
+pub fn velocity_gradients<K: Kernel, C: Correction<D>, const D: usize>(
+    s: &State<D>,
+    nl: &Neighbours,
+    k: &K,
+    per: &Periodic<D>,
+) -> Vec<SMatrix<f64, D, D>> {
+    let kgc = if C::CODE == 2 {
+        kgc_matrices(s, nl, k, per)
+    } else {
+        Vec::new()
+    };
+    let identity = SMatrix::<f64, D, D>::identity();
+    (0..s.len())
+        .into_par_iter()
+        .map(|a| {
+            let mut grad = SMatrix::<f64, D, D>::zeros();
+            if a < s.nb || s.iflag[a] == 0 {
+                return grad;
+            }
+            let la = if kgc.is_empty() { &identity } else { &kgc[a] };
+            for &b in nl.of(a) {
+                let b = b as usize;
+                let d = per.delta(&s.x[a], &s.x[b]);
+                let r2 = d.norm_squared();
+                if r2 >= k.support2() || r2 <= 1e-18 {
+                    continue;
+                }
+                let g = C::grad(la, k.f(r2.sqrt()) * d);
+                grad -= s.vol[b] * (s.v[a] - s.v[b]) * g.transpose();
+            }
+            grad
+        })
+        .collect()
+}
+
 /// Monaghan's tensile term R for one particle: 0.01·P/ρ² when P > 0, else 0.2·|P/ρ²|.
 #[inline(always)]
 fn tensile_r(p: f64, pr: f64) -> f64 {

@@ -6,8 +6,9 @@
 //! our (x, z, y). Distances: `bed` = height above the numerical bed (the zero-velocity datum,
 //! h_d below the sphere crest), `wall` = distance to the nearer side wall.
 //!
-//! Not wired into the solver yet: the viscosity variant and the drag body force that use these
-//! come with issue 5.
+//! The solver uses them through [`crate::solver::viscosity::LaminarMixingSps`] (`i_viscos` =
+//! 4) and the drag body force of the run loop, both configured from INDAT's rough-channel
+//! block ([`crate::io::indat::RoughChannel`]).
 
 /// Von Kármán's constant.
 pub const KAPPA: f64 = 0.40;
@@ -20,7 +21,34 @@ pub enum MixingVariant {
     Directional,
     /// A1: isotropic, every length κ F_s m.
     Isotropic,
+    /// A2: the directional lengths scaled by the Nezu–Nakagawa intensity ratios
+    /// u′ : w′ : v′ = 2.30 : 1.27 : 1.63 (streamwise : vertical : lateral), normalised so that
+    /// ½(l_x² + l_z²) equals the directional value in the middle zone.
+    Anisotropic,
+    /// A3: the bed-only form κ z √(1 − z/H) in every direction (no side-wall damping).
+    BedOnly,
 }
+
+impl MixingVariant {
+    /// From INDAT's `mixing` code (1 directional, 2 A1, 3 A2, 4 A3).
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            1 => Some(Self::Directional),
+            2 => Some(Self::Isotropic),
+            3 => Some(Self::Anisotropic),
+            4 => Some(Self::BedOnly),
+            _ => None,
+        }
+    }
+}
+
+/// A2's intensity ratios (streamwise, lateral, vertical in our axes), scaled so that
+/// ½(s_x² + s_z²) = 1.
+const A2_SCALE: [f64; 3] = {
+    // 2.30, 1.63, 1.27 over √(½(2.30² + 1.27²)).
+    let n = 1.8578078479756726;
+    [2.30 / n, 1.63 / n, 1.27 / n]
+};
 
 /// Direction-dependent mixing lengths in a channel of depth `depth` (the mean depth H above the
 /// datum) and width `width` (B, side walls at y = 0 and y = B).
@@ -49,8 +77,13 @@ impl MixingLength {
 
     /// (l_x, l_y, l_z) in our axes (streamwise, lateral, vertical) at lateral position `y` and
     /// height `z` above the datum. Zero at and outside the walls, the bed and the surface.
+    /// A width of 0 means no side walls (2D): the middle-zone form everywhere.
     pub fn lengths(&self, y: f64, z: f64) -> [f64; 3] {
-        let wall = y.min(self.width - y);
+        let wall = if self.width > 0.0 {
+            y.min(self.width - y)
+        } else {
+            f64::INFINITY
+        };
         if z <= 0.0 || z >= self.depth || wall <= 0.0 {
             return [0.0; 3];
         }
@@ -60,6 +93,11 @@ impl MixingLength {
         match self.variant {
             MixingVariant::Directional => [l, l, self.kappa * fs * (z * m).sqrt()],
             MixingVariant::Isotropic => [l, l, l],
+            MixingVariant::Anisotropic => {
+                let lz = self.kappa * fs * (z * m).sqrt();
+                [A2_SCALE[0] * l, A2_SCALE[1] * l, A2_SCALE[2] * lz]
+            }
+            MixingVariant::BedOnly => [self.kappa * fs * z; 3],
         }
     }
 
@@ -68,6 +106,45 @@ impl MixingLength {
     pub fn coefficient(l: &[f64; 3], i: usize, j: usize) -> f64 {
         0.5 * (l[i] * l[i] + l[j] * l[j])
     }
+}
+
+/// How the roughness drag is applied (§4.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DragVariant {
+    /// Layer-uniform drag on the wall-parallel velocity, bed and wall split by the division
+    /// lines.
+    #[default]
+    Layer,
+    /// B1: |u| is the full speed, not the wall-parallel one.
+    FullSpeed,
+    /// B2: only inside the sphere outlines of the hexagonal top layer, with the density
+    /// 4/(π c(s)) there so that the plane average is still c(s)/A_τ.
+    Resolved,
+    /// B3: the bed drag only (no side-wall drag).
+    NoWall,
+}
+
+impl DragVariant {
+    /// From INDAT's `drag` code (0 default, 1 B1, 2 B2, 3 B3).
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(Self::Layer),
+            1 => Some(Self::FullSpeed),
+            2 => Some(Self::Resolved),
+            3 => Some(Self::NoWall),
+            _ => None,
+        }
+    }
+}
+
+/// Which boundary a fluid particle's drag and resistance are counted against (the Yang & Lim
+/// division line z = k·d_w from each bottom corner).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Subregion {
+    /// Below the division lines.
+    Bed,
+    /// Above a division line, next to a side wall.
+    Wall,
 }
 
 /// The roughness layer: spheres of diameter `diameter` in a close-packed hexagonal layer,
@@ -83,6 +160,13 @@ pub struct Roughness {
     pub c_d: f64,
     /// k = u*_bed / u*_wall.
     pub k: f64,
+    /// Which form of the drag.
+    pub variant: DragVariant,
+    /// Sampling of a_f: 0 = at the particle (§4.2 as written); > 0 = averaged over the
+    /// particle's layer of this thickness (dx), the first layer's from the datum, so that the
+    /// layers' sum is ∫₀^{h_d} a_f ds = A_d/A_τ at any resolution (a *choice*: with dx ≳ h_d the
+    /// point sample misses most of the layer, or all of it when dx > h_d).
+    pub cell: f64,
 }
 
 impl Roughness {
@@ -99,6 +183,33 @@ impl Roughness {
         let r = self.radius();
         let sc = self.h_d - r;
         2.0 * (r * r - (s - sc) * (s - sc)).max(0.0).sqrt()
+    }
+
+    /// ∫_a^b c(s) ds over the exposed cap (clipped to 0 ≤ s ≤ h_d).
+    pub fn chord_integral(&self, a: f64, b: f64) -> f64 {
+        let (a, b) = (a.max(0.0), b.min(self.h_d));
+        if b <= a {
+            return 0.0;
+        }
+        let r = self.radius();
+        let sc = self.h_d - r;
+        let f = |s: f64| {
+            let t = (s - sc).clamp(-r, r);
+            t * (r * r - t * t).max(0.0).sqrt() + r * r * (t / r).asin()
+        };
+        f(b) - f(a)
+    }
+
+    /// The frontal-area density of a particle at distance `s` from the datum: a_f(s), or
+    /// its mean over the particle's layer when [`Roughness::cell`] is set.
+    pub fn particle_density(&self, s: f64) -> f64 {
+        if self.cell > 0.0 {
+            let dx = self.cell;
+            let lo = if s < 1.5 * dx { 0.0 } else { s - 0.5 * dx };
+            self.chord_integral(lo, s + 0.5 * dx) / (self.planar_area() * dx)
+        } else {
+            self.area_density(s)
+        }
     }
 
     /// A_d: frontal area of the exposed cap, ∫₀^{h_d} c ds.
@@ -128,25 +239,91 @@ impl Roughness {
         1.0 + (1.0 - 2.0 * depth / width).max(0.0).sqrt()
     }
 
-    /// Drag acceleration of a fluid particle at lateral position `y`, height `z`, velocity
-    /// `u` (our axes) in a channel of width `width`: the bed drag on (u_x, u_y) below the
-    /// division line z ≤ k·d_w, the wall drag (scaled 1/k²) on (u_x, u_z) above it.
-    pub fn acceleration(&self, y: f64, z: f64, u: [f64; 3], width: f64) -> [f64; 3] {
+    /// The subregion of a point at lateral position `y`, height `z` (channel width `width`).
+    pub fn subregion(&self, y: f64, z: f64, width: f64) -> Subregion {
         let wall = y.min(width - y);
-        if z <= 0.0 || wall <= 0.0 {
-            return [0.0; 3];
-        }
-        let (ut, s, scale) = if z <= self.k * wall {
-            ([u[0], u[1], 0.0], z, 1.0)
+        if z <= self.k * wall {
+            Subregion::Bed
         } else {
-            ([u[0], 0.0, u[2]], wall, 1.0 / (self.k * self.k))
-        };
-        if s >= self.h_d {
-            return [0.0; 3];
+            Subregion::Wall
         }
-        let speed = (ut[0] * ut[0] + ut[1] * ut[1] + ut[2] * ut[2]).sqrt();
-        let f = -scale * 0.5 * self.c_d * self.area_density(s) * speed;
-        [f * ut[0], f * ut[1], f * ut[2]]
+    }
+
+    /// Whether B2's point (`along`, `across`) of a wall-parallel plane at distance `s` from
+    /// the datum lies inside a sphere of the hexagonal layer (rows along `along`, centres
+    /// h_d − R from the datum).
+    fn inside_sphere(&self, along: f64, across: f64, s: f64) -> bool {
+        let d = self.diameter;
+        let r = self.radius();
+        let sc = self.h_d - r;
+        let row = 0.5 * 3f64.sqrt() * d;
+        let j0 = (across / row).round() as i64;
+        for j in j0 - 1..=j0 + 1 {
+            let off = if j.rem_euclid(2) == 1 { 0.5 * d } else { 0.0 };
+            let yc = j as f64 * row;
+            let i0 = ((along - off) / d).round() as i64;
+            for i in i0 - 1..=i0 + 1 {
+                let xc = off + i as f64 * d;
+                let q = (along - xc).powi(2) + (across - yc).powi(2) + (s - sc).powi(2);
+                if q < r * r {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
+    /// Drag acceleration of a fluid particle at (`x`, `y`, `z`) with velocity `u` (our axes)
+    /// in a channel of width `width`, and its subregion: the bed drag on (u_x, u_y) below the
+    /// division line z ≤ k·d_w, the wall drag (scaled 1/k²) on (u_x, u_z) above it.
+    pub fn acceleration(
+        &self,
+        x: f64,
+        y: f64,
+        z: f64,
+        u: [f64; 3],
+        width: f64,
+    ) -> ([f64; 3], Subregion) {
+        let wall = y.min(width - y);
+        let region = self.subregion(y, z, width);
+        if z <= 0.0 || wall <= 0.0 {
+            return ([0.0; 3], region);
+        }
+        let (mut ut, s, scale, across) = match region {
+            Subregion::Bed => ([u[0], u[1], 0.0], z, 1.0, y),
+            Subregion::Wall => {
+                if self.variant == DragVariant::NoWall {
+                    return ([0.0; 3], region);
+                }
+                ([u[0], 0.0, u[2]], wall, 1.0 / (self.k * self.k), z)
+            }
+        };
+        let reach = if self.cell > 0.0 && self.variant != DragVariant::Resolved {
+            0.5 * self.cell
+        } else {
+            0.0
+        };
+        if s >= self.h_d + reach {
+            return ([0.0; 3], region);
+        }
+        let density = if self.variant == DragVariant::Resolved {
+            if !self.inside_sphere(x, across, s) {
+                return ([0.0; 3], region);
+            }
+            4.0 / (std::f64::consts::PI * self.chord(s).max(1e-12 * self.diameter))
+        } else {
+            self.particle_density(s)
+        };
+        let speed = if self.variant == DragVariant::FullSpeed {
+            (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt()
+        } else {
+            (ut[0] * ut[0] + ut[1] * ut[1] + ut[2] * ut[2]).sqrt()
+        };
+        let f = -scale * 0.5 * self.c_d * density * speed;
+        for c in &mut ut {
+            *c *= f;
+        }
+        (ut, region)
     }
 }
 
@@ -167,6 +344,8 @@ mod tests {
             h_d,
             c_d: 0.45,
             k: 1.9,
+            variant: DragVariant::Layer,
+            cell: 0.0,
         }
     }
 
@@ -199,6 +378,28 @@ mod tests {
             assert!((cap_area(r.radius(), h_d) / r.frontal_area() - 1.0).abs() < 1e-12);
             assert_eq!(r.chord(h_d + 1e-9), 0.0);
             assert!(r.chord(h_d) < 1e-12, "zero at the crest");
+        }
+    }
+
+    #[test]
+    fn cell_averaged_density_sums_to_the_frontal_area_ratio_at_any_spacing() {
+        for h_d in [0.008, 0.006] {
+            let r0 = layer(h_d);
+            let n = 20_000;
+            let ds = h_d / n as f64;
+            let num: f64 = (0..n).map(|i| r0.chord((i as f64 + 0.5) * ds) * ds).sum();
+            assert!((r0.chord_integral(0.0, h_d) / num - 1.0).abs() < 1e-6);
+            for dx in [0.0015, 0.0025, 0.0055, 0.0085] {
+                let r = Roughness { cell: dx, ..r0 };
+                let sum: f64 = (1..20)
+                    .map(|k| r.particle_density(k as f64 * dx) * dx)
+                    .sum();
+                let want = r.frontal_area() / r.planar_area();
+                assert!(
+                    (sum / want - 1.0).abs() < 1e-9,
+                    "h_d {h_d} dx {dx}: {sum} vs {want}"
+                );
+            }
         }
     }
 
@@ -254,20 +455,85 @@ mod tests {
         let u = [0.3, 0.02, -0.01];
         // Bed subregion (z ≤ k d_w): acts on (u_x, u_y).
         let (y, z) = (0.2, 0.004);
-        let a = r.acceleration(y, z, u, b);
+        let (a, reg) = r.acceleration(0.0, y, z, u, b);
+        assert_eq!(reg, Subregion::Bed);
         let ut = (u[0] * u[0] + u[1] * u[1]).sqrt();
         let want = -0.5 * 0.45 * r.area_density(z) * ut;
         assert!((a[0] - want * u[0]).abs() < 1e-15 && (a[1] - want * u[1]).abs() < 1e-15);
         assert_eq!(a[2], 0.0);
         // Wall subregion (z > k d_w): acts on (u_x, u_z), scaled by 1/k².
         let (y, z) = (0.002, 0.03);
-        let a = r.acceleration(y, z, u, b);
+        let (a, reg) = r.acceleration(0.0, y, z, u, b);
+        assert_eq!(reg, Subregion::Wall);
         let ut = (u[0] * u[0] + u[2] * u[2]).sqrt();
         let want = -0.5 * 0.45 * r.area_density(0.002) * ut / (1.9 * 1.9);
         assert!((a[0] - want * u[0]).abs() < 1e-15 && (a[2] - want * u[2]).abs() < 1e-15);
         assert_eq!(a[1], 0.0);
         // Above the crest and beyond h_d from the wall: no drag.
-        assert_eq!(r.acceleration(0.2, 0.009, u, b), [0.0; 3]);
-        assert_eq!(r.acceleration(0.05, 0.03, u, b), [0.0; 3]);
+        assert_eq!(r.acceleration(0.0, 0.2, 0.009, u, b).0, [0.0; 3]);
+        assert_eq!(r.acceleration(0.0, 0.05, 0.03, u, b).0, [0.0; 3]);
+        // B1: the full speed; B3: no wall drag.
+        let full = Roughness {
+            variant: DragVariant::FullSpeed,
+            ..r
+        };
+        let (a, _) = full.acceleration(0.0, 0.2, 0.004, u, b);
+        let speed = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+        let want = -0.5 * 0.45 * r.area_density(0.004) * speed;
+        assert!((a[0] - want * u[0]).abs() < 1e-15 && a[2] == 0.0);
+        let nowall = Roughness {
+            variant: DragVariant::NoWall,
+            ..r
+        };
+        assert_eq!(nowall.acceleration(0.0, 0.002, 0.03, u, b).0, [0.0; 3]);
+        assert_eq!(
+            nowall.acceleration(0.0, 0.2, 0.004, u, b),
+            r.acceleration(0.0, 0.2, 0.004, u, b)
+        );
+    }
+
+    #[test]
+    fn resolved_drag_has_the_layer_drag_as_its_plane_average() {
+        // B2: averaged over one hexagonal cell of the plane, the drag density equals c(s)/A_τ.
+        let r = Roughness {
+            variant: DragVariant::Resolved,
+            ..layer(0.008)
+        };
+        let u = [0.3, 0.0, 0.0];
+        let (d, row) = (0.025, 0.5 * 3f64.sqrt() * 0.025);
+        for s in [0.001, 0.004, 0.007] {
+            let n = 400;
+            let mut sum = 0.0;
+            for i in 0..n {
+                for j in 0..n {
+                    let x = (i as f64 + 0.5) / n as f64 * d;
+                    let y = 0.1 + (j as f64 + 0.5) / n as f64 * 2.0 * row;
+                    sum += r.acceleration(x, y, s, u, 0.46).0[0];
+                }
+            }
+            let mean = sum / (n * n) as f64;
+            let want = -0.5 * 0.45 * r.area_density(s) * 0.3 * 0.3;
+            assert!(
+                (mean / want - 1.0).abs() < 0.02,
+                "s = {s}: {mean} vs {want}"
+            );
+        }
+    }
+
+    #[test]
+    fn a2_keeps_the_middle_zone_shear_length_and_a3_ignores_the_walls() {
+        let mut ml = MixingLength::new(0.044, 0.46);
+        let base = ml.lengths(0.23, 0.01);
+        ml.variant = MixingVariant::Anisotropic;
+        let a2 = ml.lengths(0.23, 0.01);
+        let c = |l: &[f64; 3]| MixingLength::coefficient(l, 0, 2);
+        assert!((c(&a2) / c(&base) - 1.0).abs() < 1e-12);
+        assert!((a2[0] / a2[2] - 2.30 / 1.27).abs() < 1e-12);
+        ml.variant = MixingVariant::BedOnly;
+        let z = 0.02;
+        let lb = KAPPA * z * (1.0 - z / 0.044f64).sqrt();
+        for l in ml.lengths(0.003, z) {
+            assert!((l - lb).abs() < 1e-15);
+        }
     }
 }

@@ -5,10 +5,12 @@ use super::dispatch::{physics, Physics};
 use super::eos::{Eos, IdealGas, Morris, Tait};
 use super::filter::Filter;
 use super::neighbours::{self, Neighbours, Periodic};
+use super::rough::{DragVariant, Roughness, Subregion};
 use super::State;
 use crate::error::{Error, Location, Result};
 use crate::io::dt::{Dt, DtRow, HEADER};
 use crate::io::energy::Energy;
+use crate::io::flume_forces::{FlumeRow, HEADER as FLUME_HEADER};
 use crate::io::indat::Indat;
 use crate::io::part::Particles;
 use crate::io::restart::Restart;
@@ -184,6 +186,53 @@ struct Sim<const D: usize> {
     interactions: u64,
     evaluations: u64,
     file: PathBuf,
+    /// The rough-channel model's per-particle parts (None for legacy cases).
+    rough: Option<RoughRun>,
+}
+
+/// The rough-channel model's per-pass parts: the roughness drag (a body force applied after
+/// each force evaluation) and the force balance written to FLUME_FORCES.
+#[derive(Debug, Clone)]
+struct RoughRun {
+    /// The drag layer (None without roughness).
+    drag: Option<Roughness>,
+    /// Channel width B (side walls at y = 0 and y = B).
+    width: f64,
+    /// Lattice spacing (tells wall particles from bed particles).
+    dx: f64,
+    /// −Σ m a_drag,x of the last force evaluation over the (bed, wall) subregions.
+    last_drag: [f64; 2],
+    /// Time integrals since the last row (`interval` = their length).
+    sums: FlumeRow,
+}
+
+/// Adds the roughness drag to the fluid accelerations; returns −Σ m a_drag,x over the bed
+/// and the wall subregions.
+fn add_drag<const D: usize>(s: &mut State<D>, rg: &Roughness, width: f64) -> [f64; 2] {
+    let mut sums = [0.0; 2];
+    for a in s.nb..s.len() {
+        if s.iflag[a] == 0 {
+            continue;
+        }
+        let (x, v) = (s.x[a], s.v[a]);
+        let (y, vy) = if D == 3 {
+            (x[1], v[1])
+        } else {
+            (0.5 * width, 0.0)
+        };
+        let (acc, region) = rg.acceleration(x[0], y, x[D - 1], [v[0], vy, v[D - 1]], width);
+        if acc == [0.0; 3] {
+            continue;
+        }
+        s.acc[a][0] += acc[0];
+        if D == 3 {
+            s.acc[a][1] += acc[1];
+        }
+        s.acc[a][D - 1] += acc[2];
+        let k = usize::from(region == Subregion::Wall);
+        sums[k] -= s.m[a] * acc[0];
+    }
+    sums
 }
 
 fn vec_of<const D: usize>(t: &Particles, i: usize, which: &str) -> SVector<f64, D> {
@@ -384,12 +433,40 @@ impl<const D: usize> Sim<D> {
             xmax_all = xmax_all.max(s.x[a][0]);
         }
         let dt0 = f64::from(d.dt);
+        let mut g = State::<D>::gravity(f64::from(crate::gen::G));
+        let rough = match d.rough_channel(&file)? {
+            Some(r) => {
+                // Gravity becomes the block's vector (tilted by the bed slope in a flume).
+                g[0] = r.gravity[0];
+                if D == 3 {
+                    g[1] = r.gravity[1];
+                }
+                g[D - 1] = r.gravity[2];
+                let drag = (r.c_d > 0.0 && r.diameter > 0.0).then(|| Roughness {
+                    diameter: r.diameter,
+                    h_d: r.h_d,
+                    c_d: r.c_d,
+                    k: r.k,
+                    variant: DragVariant::from_code(r.drag).expect("checked when read"),
+                    cell: if r.sampling == 1 { d.dx } else { 0.0 },
+                });
+                Some(RoughRun {
+                    drag,
+                    width: r.width,
+                    dx: d.dx,
+                    last_drag: [0.0; 2],
+                    sums: FlumeRow::default(),
+                })
+            }
+            None => None,
+        };
         Ok(Self {
             phys,
             eos,
             per,
             h,
-            g: State::<D>::gravity(f64::from(crate::gen::G)),
+            g,
+            rough,
             integ,
             filter,
             dbc: d.i_bc == 2,
@@ -518,10 +595,71 @@ impl<const D: usize> Sim<D> {
         let (vd, pairs) = self.phys.forces(&mut self.s, &self.nl, &self.per);
         self.interactions += pairs;
         self.evaluations += 1;
+        if let Some(rr) = &mut self.rough {
+            if let Some(rg) = &rr.drag {
+                rr.last_drag = add_drag(&mut self.s, rg, rr.width);
+            }
+        }
         if vd > self.visc_dt {
             self.visc_dt = vd;
         }
         Ok(())
+    }
+
+    /// Adds one step's force balance (weighted by `dt`) to the FLUME_FORCES sums.
+    fn flume_accumulate(&mut self, dt: f64) {
+        let Some(rr) = &mut self.rough else {
+            return;
+        };
+        let s = &self.s;
+        let (mut bed, mut wall) = (0.0, 0.0);
+        for a in 0..s.nb {
+            let f = s.m[a] * s.acc[a][0];
+            let y = if D == 3 { s.x[a][1] } else { 0.5 * rr.width };
+            if y < 0.5 * rr.dx || y > rr.width - 0.5 * rr.dx {
+                wall += f;
+            } else {
+                bed += f;
+            }
+        }
+        let mut drive = 0.0;
+        for a in s.nb..s.len() {
+            if s.iflag[a] == 1 {
+                drive += s.m[a] * self.g[0];
+            }
+        }
+        let t = &mut rr.sums;
+        t.interval += dt;
+        t.drive += dt * drive;
+        t.drag_bed += dt * rr.last_drag[0];
+        t.drag_wall += dt * rr.last_drag[1];
+        t.react_bed += dt * bed;
+        t.react_wall += dt * wall;
+    }
+
+    /// The FLUME_FORCES row at `time` (averages since the last row), restarting the sums.
+    fn flume_take(&mut self, time: f64) -> Option<FlumeRow> {
+        let rr = self.rough.as_mut()?;
+        let t = std::mem::take(&mut rr.sums);
+        let n = if t.interval > 0.0 { t.interval } else { 1.0 };
+        let (mut mass, mut px) = (0.0, 0.0);
+        for a in self.s.nb..self.s.len() {
+            if self.s.iflag[a] == 1 {
+                mass += self.s.m[a];
+                px += self.s.m[a] * self.s.v[a][0];
+            }
+        }
+        Some(FlumeRow {
+            time,
+            interval: t.interval,
+            mass,
+            drive: t.drive / n,
+            drag_bed: t.drag_bed / n,
+            drag_wall: t.drag_wall / n,
+            react_bed: t.react_bed / n,
+            react_wall: t.react_wall / n,
+            px,
+        })
     }
 
     fn udot(&self, a: usize) -> SVector<f64, D> {
@@ -870,6 +1008,8 @@ struct Outputs {
     energy: std::fs::File,
     /// ParaView output.
     vtu: Option<VtuOutput>,
+    /// FLUME_FORCES (rough-channel cases only).
+    flume: Option<std::fs::File>,
 }
 
 /// ParaView output during a run: folder, particle kinds, and the (time, file) entries so far.
@@ -902,6 +1042,7 @@ impl Outputs {
             dt,
             energy,
             vtu: None,
+            flume: None,
         };
         if enabled && !append_dt {
             o.write_dt_text(&format!("{HEADER}\n"))?;
@@ -928,6 +1069,36 @@ impl Outputs {
         };
         let text = Dt::row_text(&row, crate::fortran::ld_write::Dialect::Modern);
         self.write_dt_text(&text)
+    }
+
+    /// Opens FLUME_FORCES (appending on a restart that appends DT).
+    fn open_flume(&mut self, append: bool) -> Result<()> {
+        if !self.enabled {
+            return Ok(());
+        }
+        let p = self.dir.join("FLUME_FORCES");
+        let mut f = std::fs::OpenOptions::new()
+            .create(true)
+            .append(append)
+            .write(true)
+            .truncate(!append)
+            .open(&p)
+            .map_err(|e| Error::io(&p, e))?;
+        if !append {
+            f.write_all(format!("{FLUME_HEADER}\n").as_bytes())
+                .map_err(|e| Error::io(&p, e))?;
+        }
+        self.flume = Some(f);
+        Ok(())
+    }
+
+    fn flume_row(&mut self, row: Option<FlumeRow>) -> Result<()> {
+        if let (Some(f), Some(r)) = (&mut self.flume, row) {
+            let p = self.dir.join("FLUME_FORCES");
+            f.write_all(r.text().as_bytes())
+                .map_err(|e| Error::io(&p, e))?;
+        }
+        Ok(())
     }
 
     fn energy_row(&mut self, row: &[f64; 7]) -> Result<()> {
@@ -981,6 +1152,38 @@ impl Outputs {
     }
 }
 
+/// A saved frame evaluated like the solver's force pass: its state, the velocity gradients
+/// and SPS stress τ/ρ of every particle, for post-processing (`sphysics stats`).
+#[derive(Debug, Clone)]
+pub struct StressSnapshot<const D: usize> {
+    /// The state (densities, pressures and velocities as saved).
+    pub state: State<D>,
+    /// ∂u_i/∂x_j per particle (zeros for boundary particles).
+    pub grad: Vec<SMatrix<f64, D, D>>,
+    /// τ/ρ per particle (zeros for boundary particles and without SPS).
+    pub tau: Vec<SMatrix<f64, D, D>>,
+}
+
+/// Evaluates the velocity gradients and the SPS stress of the case in `dir` (its INDAT `d`)
+/// on the particles `parts` (a PART frame), with the case's kernel, correction and viscosity.
+pub fn stress_snapshot<const D: usize>(
+    d: &Indat,
+    dir: &Path,
+    parts: &Particles,
+) -> Result<StressSnapshot<D>> {
+    let mut d = d.clone();
+    d.np = parts.len() as i32;
+    let sim = Sim::<D>::new(d, parts, dir, &Fixes::default())?;
+    let active = vec![true; sim.s.len()];
+    let nl = neighbours::build(&sim.s.x, &active, 2.0 * sim.h, &sim.per, sim.s.nb);
+    let (grad, tau) = sim.phys.stress_field(&sim.s, &nl, &sim.per);
+    Ok(StressSnapshot {
+        state: sim.s,
+        grad,
+        tau,
+    })
+}
+
 /// Runs the case in `opts.dir` as SPHYSICS_2D/3D does.
 pub fn run(opts: &RunOptions) -> Result<RunSummary> {
     let d = Indat::read(&opts.dir.join("INDAT"))?;
@@ -1029,6 +1232,9 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
     }
     let append_dt = from_part.is_some() && matches!(d.i_restart_run, 1 | 3);
     let mut out = Outputs::open(dir, !opts.no_output, append_dt)?;
+    if sim.rough.is_some() {
+        out.open_flume(append_dt)?;
+    }
     if let Some(v) = &opts.vtu {
         std::fs::create_dir_all(v).map_err(|e| Error::io(v, e))?;
         out.vtu = Some((
@@ -1080,6 +1286,7 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
         let ipoute = (now - trec_ini) - outv * ngrab as f32 >= outv;
         let used = dt;
         let next = sim.step(f64::from(dt))?;
+        sim.flume_accumulate(f64::from(used));
         steps += 1;
         itime += 1;
         dt = next as f32;
@@ -1134,6 +1341,9 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
         }
         if grab_e > outv || tnow == trec_ini {
             out.energy_row(&sim.energy_row(t_of(tnow, time64)))?;
+            // FLUME_FORCES follows ENERGY's cadence (every `out` from the start).
+            let row = sim.flume_take(t_of(tnow, time64));
+            out.flume_row(row)?;
             grab_e = 0.0;
         } else {
             grab_e += dt;

@@ -1,0 +1,899 @@
+//! `sphysics stats`: the rough-flume statistics of ROUGH_CHANNEL_MODEL.md §6 and the
+//! diagnostics of §8, from a run folder (INDAT with the rough-channel block, the PART frames,
+//! DT and FLUME_FORCES).
+//!
+//! Axes are ours: x streamwise, y lateral (side walls at y = 0 and y = B), z vertical
+//! (numerical bed at z = 0). The paper's vertical coordinate is our z and its lateral our y.
+//!
+//! * **Bins** of Δ × Δ in (y, z) spanning the periodic length (a streamwise average); a bin's
+//!   value is the mean over every fluid particle in it and every frame in the window.
+//! * **Stresses** (Pa): the modelled SPS stress ρ τ_xz (and τ_xy), evaluated on each saved frame
+//!   with the run's own kernel and viscosity ([`crate::solver::run::stress_snapshot`]); the
+//!   viscous ρ ν0 (∂u/∂z + ∂w/∂x); the resolved Reynolds stress −ρ(⟨uw⟩ − ⟨u⟩⟨w⟩) about the
+//!   bin mean. The "SPH shear stress" compared with the paper is SPS + viscous (§6.3).
+//! * **Centreline** profile: particles with |y − B/2| ≤ Δ/2, z-bins from the bed.
+//! * **Lateral bed shear**: the z-bin centred on the crest z = h_d, for every y-bin.
+//! * **Maps**: U, V, W over U_max and τ over τ_b, averaged over the window and over its last
+//!   `map_window` seconds (0.2 s, as in the paper's figures).
+//! * **Bulk velocity** Ū(t) = Σ m u / Σ m from FLUME_FORCES, its mean and standard deviation
+//!   over the window.
+//! * **D1**: the time-averaged resistance (drag + force on the walls and bed) over the drive
+//!   Σ m g_x; **D3**: the wall share of the resistance against the Yang & Lim division-line
+//!   areas, 2A_w/A = H/(kB).
+
+use std::path::{Path, PathBuf};
+
+use crate::error::{Error, Location, Result};
+use crate::io::dt::Dt;
+use crate::io::flume_forces::FlumeForces;
+use crate::io::indat::{Indat, RoughChannel};
+use crate::io::part::Particles;
+use crate::io::Dim;
+use crate::post::frames::{self, FrameKind};
+use crate::post::plot::{self, PlotSpec, Series, Style};
+use crate::solver::rough::KAPPA;
+
+/// What `sphysics stats` does.
+#[derive(Debug, Clone)]
+pub struct StatsOptions {
+    /// The run folder.
+    pub dir: PathBuf,
+    /// Start of the averaging window (s).
+    pub from: f64,
+    /// End of the averaging window (s).
+    pub to: f64,
+    /// Bin size Δ (m); None = 5/3 dx.
+    pub bin: Option<f64>,
+    /// Length of the short map window at the end of the window (s).
+    pub map_window: f64,
+    /// Output folder.
+    pub out: PathBuf,
+    /// Also draw the SVG plots.
+    pub plots: bool,
+}
+
+/// Sums over the particles and frames falling in one bin.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Cell {
+    /// Particle samples.
+    pub n: f64,
+    /// Σ u, v, w.
+    pub u: [f64; 3],
+    /// Σ u u, u w, v w, u v (for the Reynolds stresses).
+    pub uu: f64,
+    /// Σ u w.
+    pub uw: f64,
+    /// Σ u v.
+    pub uv: f64,
+    /// Σ p.
+    pub p: f64,
+    /// Σ ρ.
+    pub rho: f64,
+    /// Σ SPS τ_xz (Pa).
+    pub sps_xz: f64,
+    /// Σ SPS τ_xy (Pa).
+    pub sps_xy: f64,
+    /// Σ viscous τ_xz (Pa).
+    pub visc_xz: f64,
+    /// Σ viscous τ_xy (Pa).
+    pub visc_xy: f64,
+}
+
+/// The means of one bin.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct CellMean {
+    /// Samples.
+    pub n: f64,
+    /// U, V, W (m/s).
+    pub u: [f64; 3],
+    /// p (Pa).
+    pub p: f64,
+    /// SPS τ_xz, viscous τ_xz, Reynolds −ρ⟨u′w′⟩ (Pa).
+    pub tau_xz: [f64; 3],
+    /// SPS τ_xy, viscous τ_xy, Reynolds −ρ⟨u′v′⟩ (Pa).
+    pub tau_xy: [f64; 3],
+    /// ⟨u′u′⟩ (m²/s²).
+    pub uu: f64,
+}
+
+impl Cell {
+    /// The bin means (all zero for an empty bin).
+    pub fn mean(&self) -> CellMean {
+        if self.n == 0.0 {
+            return CellMean::default();
+        }
+        let n = self.n;
+        let u = [self.u[0] / n, self.u[1] / n, self.u[2] / n];
+        let rho = self.rho / n;
+        CellMean {
+            n,
+            u,
+            p: self.p / n,
+            tau_xz: [
+                self.sps_xz / n,
+                self.visc_xz / n,
+                -rho * (self.uw / n - u[0] * u[2]),
+            ],
+            tau_xy: [
+                self.sps_xy / n,
+                self.visc_xy / n,
+                -rho * (self.uv / n - u[0] * u[1]),
+            ],
+            uu: self.uu / n - u[0] * u[0],
+        }
+    }
+}
+
+/// A regular grid of bins in (y, z).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bins {
+    /// Lower edges of the first bin (y, z).
+    pub origin: [f64; 2],
+    /// Bin size (y, z).
+    pub size: [f64; 2],
+    /// Bins along y and z.
+    pub count: [usize; 2],
+    /// Cells, z-major: cell (iy, iz) at `iz * count[0] + iy`.
+    pub cells: Vec<Cell>,
+}
+
+/// One fluid particle's sample.
+#[derive(Debug, Clone, Copy)]
+struct Sample {
+    y: f64,
+    z: f64,
+    u: [f64; 3],
+    p: f64,
+    rho: f64,
+    sps_xz: f64,
+    sps_xy: f64,
+    visc_xz: f64,
+    visc_xy: f64,
+}
+
+impl Bins {
+    /// Empty bins.
+    pub fn new(origin: [f64; 2], size: [f64; 2], count: [usize; 2]) -> Self {
+        Self {
+            origin,
+            size,
+            count,
+            cells: vec![Cell::default(); count[0] * count[1]],
+        }
+    }
+
+    /// Centre of bin (iy, iz).
+    pub fn centre(&self, iy: usize, iz: usize) -> [f64; 2] {
+        [
+            self.origin[0] + (iy as f64 + 0.5) * self.size[0],
+            self.origin[1] + (iz as f64 + 0.5) * self.size[1],
+        ]
+    }
+
+    /// The cell of (iy, iz).
+    pub fn cell(&self, iy: usize, iz: usize) -> &Cell {
+        &self.cells[iz * self.count[0] + iy]
+    }
+
+    fn add(&mut self, s: &Sample) {
+        let fy = (s.y - self.origin[0]) / self.size[0];
+        let fz = (s.z - self.origin[1]) / self.size[1];
+        if !(fy >= 0.0 && fz >= 0.0) {
+            return;
+        }
+        let (iy, iz) = (fy as usize, fz as usize);
+        if iy >= self.count[0] || iz >= self.count[1] {
+            return;
+        }
+        let c = &mut self.cells[iz * self.count[0] + iy];
+        c.n += 1.0;
+        for k in 0..3 {
+            c.u[k] += s.u[k];
+        }
+        c.uu += s.u[0] * s.u[0];
+        c.uw += s.u[0] * s.u[2];
+        c.uv += s.u[0] * s.u[1];
+        c.p += s.p;
+        c.rho += s.rho;
+        c.sps_xz += s.sps_xz;
+        c.sps_xy += s.sps_xy;
+        c.visc_xz += s.visc_xz;
+        c.visc_xy += s.visc_xy;
+    }
+}
+
+/// The numbers of `compat/flume/REPORT.md` for one run.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct Summary {
+    /// Window (s).
+    pub window: [f64; 2],
+    /// Frames averaged.
+    pub frames: usize,
+    /// Bin size (m).
+    pub bin: f64,
+    /// Fluid particles.
+    pub fluid_particles: usize,
+    /// Mean bulk velocity over the window (m/s).
+    pub u_bulk: f64,
+    /// Its standard deviation over the window, relative to the mean.
+    pub u_bulk_std_rel: f64,
+    /// Measured Ū (Table 1), 0 if unknown.
+    pub u_bulk_measured: f64,
+    /// (Ū − Ū_measured)/Ū_measured.
+    pub u_bulk_error: Option<f64>,
+    /// τ_b = ρ g (H − h_d) S0 (Pa).
+    pub tau_b: f64,
+    /// U_max: the largest bin-mean U of the section (m/s).
+    pub u_max: f64,
+    /// Centreline mean |U − U_log|/U_log over the bins above the crest.
+    pub centreline_u_error: Option<f64>,
+    /// Centreline mean |τ_SPS+visc − ρgS0(H − z)|/τ_b over the bins above the crest.
+    pub centreline_tau_error: f64,
+    /// The same with the total stress (SPS + viscous + Reynolds) (diagnostic D2).
+    pub centreline_total_tau_error: f64,
+    /// Centreline SPS+viscous stress at the crest bin over τ_b.
+    pub crest_tau_over_tau_b: f64,
+    /// Lateral bed shear at the crest: peak, mean and wall-bin values over τ_b.
+    pub bed_shear_peak: f64,
+    /// Mean over the width.
+    pub bed_shear_mean: f64,
+    /// Mean of the two bins next to the walls.
+    pub bed_shear_wall: f64,
+    /// Sign changes of the mean vertical velocity W across the width at mid-depth.
+    pub secondary_sign_changes: usize,
+    /// Mean width of the up-/down-flow regions between them, in units of H.
+    pub secondary_spacing_over_h: Option<f64>,
+    /// Drive Σ m g_x averaged over the window (N).
+    pub drive: f64,
+    /// Resistance: drag + reactions (N).
+    pub resistance: f64,
+    /// D1 = resistance / drive − 1.
+    pub d1: f64,
+    /// The momentum change over the window relative to the drive impulse,
+    /// ΔP / (drive · Δt).
+    pub momentum_change: f64,
+    /// Drag share of the resistance.
+    pub drag_share: f64,
+    /// D3: wall-subregion share of the resistance (drag on wall-subregion fluid plus the
+    /// force on the side walls).
+    pub wall_share: f64,
+    /// Yang & Lim's wall share 2A_w/A = H/(kB).
+    pub wall_share_yang_lim: f64,
+}
+
+/// Everything `stats` computes.
+#[derive(Debug, Clone)]
+pub struct FlumeStats {
+    /// The run's rough-channel block.
+    pub rough: RoughChannel,
+    /// ρ0.
+    pub rho0: f64,
+    /// The section over the window.
+    pub section: Bins,
+    /// The section over the last `map_window` seconds.
+    pub map: Bins,
+    /// The centreline column.
+    pub centre: Bins,
+    /// The crest row.
+    pub crest: Bins,
+    /// (t, Ū) for every FLUME_FORCES row.
+    pub bulk: Vec<(f64, f64)>,
+    /// The scalar results.
+    pub summary: Summary,
+}
+
+fn stats_error(dir: &Path, what: &str, expected: &str, found: String) -> Error {
+    Error::parse(Location::new(dir.join("INDAT"), 0), what, expected, found)
+}
+
+/// Computes the statistics of the run in `o.dir`.
+pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
+    let dir = &o.dir;
+    let indat_path = dir.join("INDAT");
+    let d = Indat::read(&indat_path)?;
+    if d.dim() != Dim::Three {
+        return Err(stats_error(
+            dir,
+            "INDAT",
+            "a 3D flume run",
+            "a 2D case".into(),
+        ));
+    }
+    let rough = d.rough_channel(&indat_path)?.ok_or_else(|| {
+        stats_error(
+            dir,
+            "INDAT records after 53",
+            "the rough-channel block (a flume case)",
+            "none".into(),
+        )
+    })?;
+    if o.to.is_nan() || o.from.is_nan() || o.to <= o.from {
+        return Err(Error::parse(
+            Location::new(dir, 0),
+            "--from/--to",
+            "a window with to > from",
+            format!("{} to {}", o.from, o.to),
+        ));
+    }
+    let rho0 = f64::from(d.rho0);
+    let nu = f64::from(d.viscos_val);
+    let (width, depth) = (rough.width, rough.depth);
+    let bin = o.bin.unwrap_or(5.0 / 3.0 * d.dx);
+    if !(bin > 0.0 && bin.is_finite()) {
+        return Err(Error::parse(
+            Location::new(dir, 0),
+            "--bin",
+            "a positive bin size",
+            bin.to_string(),
+        ));
+    }
+    let ny = ((width / bin).round() as usize).max(1);
+    let nz = ((depth / bin).ceil() as usize + 2).max(1);
+    let by = width / ny as f64;
+    let mut section = Bins::new([0.0, 0.0], [by, bin], [ny, nz]);
+    let mut map = section.clone();
+    let mut centre = Bins::new([0.5 * width - 0.5 * bin, 0.0], [bin, bin], [1, nz]);
+    let mut crest = Bins::new([0.0, rough.h_d - 0.5 * bin], [by, bin], [ny, 1]);
+    // Frames in the window, with their DT times.
+    let mut fr = frames::list(dir)?;
+    let dt_path = dir.join("DT");
+    if dt_path.is_file() {
+        frames::assign_times(&mut fr, &Dt::read(&dt_path)?, Some(&d));
+    }
+    let eps = 1e-6;
+    let chosen: Vec<_> = fr
+        .iter()
+        .filter(|f| f.kind == FrameKind::Part)
+        .filter_map(|f| f.time.map(|t| (t, f)))
+        .filter(|(t, _)| *t >= o.from - eps && *t <= o.to + eps)
+        .collect();
+    if chosen.is_empty() {
+        return Err(Error::parse(
+            Location::new(dir, 0),
+            "PART frames",
+            format!(
+                "at least one PART frame with its DT time in {}–{} s",
+                o.from, o.to
+            ),
+            format!("{} frames, none in the window", fr.len()),
+        ));
+    }
+    let t_last = chosen.iter().map(|c| c.0).fold(f64::MIN, f64::max);
+    let mut fluid_particles = 0;
+    for (t, f) in &chosen {
+        let parts = Particles::read(&f.path, Some(Dim::Three))?;
+        let snap = crate::solver::run::stress_snapshot::<3>(&d, dir, &parts)?;
+        let s = &snap.state;
+        fluid_particles = s.len() - s.nb;
+        let in_map = *t >= t_last - o.map_window - eps;
+        for a in s.nb..s.len() {
+            let (x, v) = (s.x[a], s.v[a]);
+            let (g, tau) = (&snap.grad[a], &snap.tau[a]);
+            let rho = s.rho[a];
+            let smp = Sample {
+                y: x[1],
+                z: x[2],
+                u: [v[0], v[1], v[2]],
+                p: s.p[a],
+                rho,
+                sps_xz: rho * tau[(0, 2)],
+                sps_xy: rho * tau[(0, 1)],
+                visc_xz: rho * nu * (g[(0, 2)] + g[(2, 0)]),
+                visc_xy: rho * nu * (g[(0, 1)] + g[(1, 0)]),
+            };
+            section.add(&smp);
+            centre.add(&smp);
+            crest.add(&smp);
+            if in_map {
+                map.add(&smp);
+            }
+        }
+    }
+    // Bulk velocity and the force balance.
+    let ff_path = dir.join("FLUME_FORCES");
+    let ff = FlumeForces::read(&ff_path)?;
+    let bulk: Vec<(f64, f64)> = ff
+        .rows
+        .iter()
+        .filter(|r| r.mass > 0.0)
+        .map(|r| (r.time, r.px / r.mass))
+        .collect();
+    let win: Vec<_> = ff
+        .rows
+        .iter()
+        .filter(|r| r.time > o.from + eps && r.time <= o.to + eps && r.interval > 0.0)
+        .collect();
+    if win.is_empty() {
+        return Err(Error::parse(
+            Location::new(&ff_path, 0),
+            "FLUME_FORCES rows",
+            format!("rows in {}–{} s", o.from, o.to),
+            format!("{} rows, none in the window", ff.rows.len()),
+        ));
+    }
+    let tw: f64 = win.iter().map(|r| r.interval).sum();
+    let avg = |f: &dyn Fn(&crate::io::flume_forces::FlumeRow) -> f64| {
+        win.iter().map(|r| f(r) * r.interval).sum::<f64>() / tw
+    };
+    let drive = avg(&|r| r.drive);
+    let resistance = avg(&|r| r.resistance());
+    let drag = avg(&|r| r.drag_bed + r.drag_wall);
+    let wall = avg(&|r| r.drag_wall + r.react_wall);
+    let ub: Vec<f64> = win.iter().map(|r| r.px / r.mass).collect();
+    let u_mean = ub.iter().sum::<f64>() / ub.len() as f64;
+    let u_std = (ub.iter().map(|u| (u - u_mean).powi(2)).sum::<f64>() / ub.len() as f64).sqrt();
+    // Momentum at the window's start: the last row at or before `from` (or the first row).
+    let p_start = ff
+        .rows
+        .iter()
+        .rev()
+        .find(|r| r.time <= o.from + eps)
+        .or(ff.rows.first())
+        .map_or(0.0, |r| r.px);
+    let p_end = win.last().map_or(0.0, |r| r.px);
+    let tau_b = rough.tau_b(rho0);
+    let g = (rough.gravity[0].powi(2) + rough.gravity[2].powi(2)).sqrt();
+    let tau_line = |z: f64| rho0 * g * rough.slope * (depth - z);
+    let log_law = |z: f64| {
+        (rough.u_star > 0.0 && rough.k_s > 0.0 && z > rough.k_s / 30.0)
+            .then(|| rough.u_star / KAPPA * (30.0 * z / rough.k_s).ln())
+    };
+    // Centreline errors above the crest.
+    let (mut eu, mut nu_, mut et, mut ett, mut nt) = (0.0, 0, 0.0, 0.0, 0);
+    let mut crest_tau = f64::NAN;
+    for iz in 0..centre.count[1] {
+        let z = centre.centre(0, iz)[1];
+        let m = centre.cell(0, iz).mean();
+        if m.n == 0.0 || z < rough.h_d || z > depth {
+            continue;
+        }
+        if crest_tau.is_nan() {
+            crest_tau = (m.tau_xz[0] + m.tau_xz[1]) / tau_b;
+        }
+        if let Some(ul) = log_law(z) {
+            eu += (m.u[0] - ul).abs() / ul;
+            nu_ += 1;
+        }
+        et += (m.tau_xz[0] + m.tau_xz[1] - tau_line(z)).abs() / tau_b;
+        ett += (m.tau_xz.iter().sum::<f64>() - tau_line(z)).abs() / tau_b;
+        nt += 1;
+    }
+    // Lateral bed shear at the crest.
+    let shear: Vec<f64> = (0..crest.count[0])
+        .map(|iy| {
+            let m = crest.cell(iy, 0).mean();
+            (m.tau_xz[0] + m.tau_xz[1]) / tau_b
+        })
+        .collect();
+    let peak = shear.iter().cloned().fold(f64::MIN, f64::max);
+    let mean_shear = shear.iter().sum::<f64>() / shear.len() as f64;
+    let wall_shear = 0.5 * (shear[0] + shear[shear.len() - 1]);
+    // U_max and the secondary-flow regions at mid-depth.
+    let u_max = section
+        .cells
+        .iter()
+        .map(|c| c.mean())
+        .filter(|m| m.n > 0.0)
+        .map(|m| m.u[0])
+        .fold(0.0, f64::max);
+    let iz_mid = (((0.5 * depth) / bin) as usize).min(nz - 1);
+    let w_mid: Vec<f64> = (0..ny)
+        .filter_map(|iy| {
+            let m = section.cell(iy, iz_mid).mean();
+            (m.n > 0.0).then_some(m.u[2])
+        })
+        .collect();
+    let crossings: Vec<usize> = (1..w_mid.len())
+        .filter(|&i| w_mid[i - 1].signum() != w_mid[i].signum())
+        .collect();
+    let spacing = (crossings.len() >= 2).then(|| {
+        let span = (crossings[crossings.len() - 1] - crossings[0]) as f64 * by;
+        span / (crossings.len() - 1) as f64 / depth
+    });
+    let k = if rough.k > 0.0 { rough.k } else { 1.0 };
+    let summary = Summary {
+        window: [o.from, o.to],
+        frames: chosen.len(),
+        bin,
+        fluid_particles,
+        u_bulk: u_mean,
+        u_bulk_std_rel: u_std / u_mean.abs().max(1e-30),
+        u_bulk_measured: rough.u_bulk,
+        u_bulk_error: (rough.u_bulk > 0.0).then(|| (u_mean - rough.u_bulk) / rough.u_bulk),
+        tau_b,
+        u_max,
+        centreline_u_error: (nu_ > 0).then(|| eu / nu_ as f64),
+        centreline_tau_error: et / nt.max(1) as f64,
+        centreline_total_tau_error: ett / nt.max(1) as f64,
+        crest_tau_over_tau_b: crest_tau,
+        bed_shear_peak: peak,
+        bed_shear_mean: mean_shear,
+        bed_shear_wall: wall_shear,
+        secondary_sign_changes: crossings.len(),
+        secondary_spacing_over_h: spacing,
+        drive,
+        resistance,
+        d1: resistance / drive - 1.0,
+        momentum_change: (p_end - p_start) / (drive * tw),
+        drag_share: drag / resistance,
+        wall_share: wall / resistance,
+        wall_share_yang_lim: depth / (k * width),
+    };
+    Ok(FlumeStats {
+        rough,
+        rho0,
+        section,
+        map,
+        centre,
+        crest,
+        bulk,
+        summary,
+    })
+}
+
+fn fmt(x: f64) -> String {
+    format!("{x:.6e}")
+}
+
+impl FlumeStats {
+    /// ŷ = (z − y0)/(H − y0), the paper's plot coordinate.
+    pub fn y_hat(&self, z: f64) -> f64 {
+        let hw = self.rough.depth - self.rough.datum;
+        (z - self.rough.datum) / hw
+    }
+
+    fn section_csv(&self, b: &Bins) -> String {
+        let tb = self.summary.tau_b;
+        let um = self.summary.u_max.max(1e-30);
+        let mut s = String::from(
+            "y,z,n,U,V,W,p,tau_sps_xz,tau_visc_xz,tau_reynolds_xz,tau_sps_xy,tau_visc_xy,\
+             tau_reynolds_xy,U_over_Umax,V_over_Umax,W_over_Umax,tau_over_tau_b\n",
+        );
+        for iz in 0..b.count[1] {
+            for iy in 0..b.count[0] {
+                let [y, z] = b.centre(iy, iz);
+                let m = b.cell(iy, iz).mean();
+                if m.n == 0.0 {
+                    continue;
+                }
+                let row = [
+                    y,
+                    z,
+                    m.n,
+                    m.u[0],
+                    m.u[1],
+                    m.u[2],
+                    m.p,
+                    m.tau_xz[0],
+                    m.tau_xz[1],
+                    m.tau_xz[2],
+                    m.tau_xy[0],
+                    m.tau_xy[1],
+                    m.tau_xy[2],
+                    m.u[0] / um,
+                    m.u[1] / um,
+                    m.u[2] / um,
+                    (m.tau_xz[0] + m.tau_xz[1]) / tb,
+                ];
+                s.push_str(&row.map(fmt).join(","));
+                s.push('\n');
+            }
+        }
+        s
+    }
+
+    /// The centreline rows: z, ŷ, U, U_log, SPS, viscous, Reynolds, total and analytical
+    /// stress over τ_b.
+    pub fn centreline_rows(&self) -> Vec<[f64; 9]> {
+        let r = &self.rough;
+        let tb = self.summary.tau_b;
+        let g = (r.gravity[0].powi(2) + r.gravity[2].powi(2)).sqrt();
+        (0..self.centre.count[1])
+            .filter_map(|iz| {
+                let z = self.centre.centre(0, iz)[1];
+                let m = self.centre.cell(0, iz).mean();
+                (m.n > 0.0 && z <= r.depth).then(|| {
+                    let ul = if r.u_star > 0.0 && r.k_s > 0.0 && z > r.k_s / 30.0 {
+                        r.u_star / KAPPA * (30.0 * z / r.k_s).ln()
+                    } else {
+                        f64::NAN
+                    };
+                    let line = if z >= r.h_d {
+                        self.rho0 * g * r.slope * (r.depth - z) / tb
+                    } else {
+                        f64::NAN
+                    };
+                    [
+                        z,
+                        self.y_hat(z),
+                        m.u[0],
+                        ul,
+                        m.tau_xz[0] / tb,
+                        m.tau_xz[1] / tb,
+                        m.tau_xz[2] / tb,
+                        m.tau_xz.iter().sum::<f64>() / tb,
+                        line,
+                    ]
+                })
+            })
+            .collect()
+    }
+
+    /// Writes the CSV tables, `summary.json`, `summary.md` and (with `plots`) the SVG plots
+    /// into `out`; returns the files written.
+    pub fn write(&self, out: &Path, plots: bool) -> Result<Vec<PathBuf>> {
+        std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
+        let mut files = Vec::new();
+        let mut put = |name: &str, text: String| -> Result<()> {
+            let p = out.join(name);
+            std::fs::write(&p, text).map_err(|e| Error::io(&p, e))?;
+            files.push(p);
+            Ok(())
+        };
+        put("section.csv", self.section_csv(&self.section))?;
+        put("section_map.csv", self.section_csv(&self.map))?;
+        let mut c = String::from(
+            "z,y_hat,U,U_loglaw,tau_sps_over_tau_b,tau_visc_over_tau_b,tau_reynolds_over_tau_b,\
+             tau_total_over_tau_b,tau_analytic_over_tau_b\n",
+        );
+        for r in self.centreline_rows() {
+            c.push_str(&r.map(fmt).join(","));
+            c.push('\n');
+        }
+        put("centreline.csv", c)?;
+        let mut b = String::from("y,y_over_B,tau_over_tau_b\n");
+        for (y, t) in self.bed_shear() {
+            b.push_str(&format!(
+                "{},{},{}\n",
+                fmt(y),
+                fmt(y / self.rough.width),
+                fmt(t)
+            ));
+        }
+        put("bed_shear.csv", b)?;
+        let mut u = String::from("time,U_bulk\n");
+        for (t, v) in &self.bulk {
+            u.push_str(&format!("{},{}\n", fmt(*t), fmt(*v)));
+        }
+        put("bulk.csv", u)?;
+        let json = serde_json::to_string_pretty(&self.summary).expect("plain numbers");
+        put("summary.json", json + "\n")?;
+        put("summary.md", self.summary_markdown())?;
+        if plots {
+            files.extend(self.plots(out)?);
+        }
+        Ok(files)
+    }
+
+    /// (y, τ/τ_b) of the crest row.
+    pub fn bed_shear(&self) -> Vec<(f64, f64)> {
+        (0..self.crest.count[0])
+            .filter_map(|iy| {
+                let m = self.crest.cell(iy, 0).mean();
+                (m.n > 0.0).then(|| {
+                    (
+                        self.crest.centre(iy, 0)[0],
+                        (m.tau_xz[0] + m.tau_xz[1]) / self.summary.tau_b,
+                    )
+                })
+            })
+            .collect()
+    }
+
+    /// The summary as a Markdown table.
+    pub fn summary_markdown(&self) -> String {
+        let s = &self.summary;
+        let pct = |x: f64| format!("{:+.1} %", 100.0 * x);
+        let opt = |x: Option<f64>| x.map_or("—".to_string(), |v| format!("{:.1} %", 100.0 * v));
+        let mut t = String::from("| quantity | value |\n|---|---|\n");
+        let mut row = |k: &str, v: String| t.push_str(&format!("| {k} | {v} |\n"));
+        row(
+            "window (s), frames",
+            format!("{}–{}, {}", s.window[0], s.window[1], s.frames),
+        );
+        row("fluid particles", s.fluid_particles.to_string());
+        row("bin Δ (mm)", format!("{:.2}", 1e3 * s.bin));
+        row(
+            "bulk velocity Ū (m/s)",
+            format!("{:.4} (measured {:.2})", s.u_bulk, s.u_bulk_measured),
+        );
+        row("Ū error vs Table 1", s.u_bulk_error.map_or("—".into(), pct));
+        row("Ū std / mean over the window", pct(s.u_bulk_std_rel));
+        row("U_max (m/s)", format!("{:.4}", s.u_max));
+        row("τ_b (Pa)", format!("{:.3}", s.tau_b));
+        row(
+            "centreline U error vs log law (above the crest)",
+            opt(s.centreline_u_error),
+        );
+        row(
+            "centreline τ error, SPS + viscous (% of τ_b)",
+            format!("{:.1} %", 100.0 * s.centreline_tau_error),
+        );
+        row(
+            "centreline τ error, total incl. resolved (D2)",
+            format!("{:.1} %", 100.0 * s.centreline_total_tau_error),
+        );
+        row(
+            "SPS + viscous τ at the crest / τ_b",
+            format!("{:.3}", s.crest_tau_over_tau_b),
+        );
+        row(
+            "bed shear at the crest: peak / mean / walls (× τ_b)",
+            format!(
+                "{:.3} / {:.3} / {:.3}",
+                s.bed_shear_peak, s.bed_shear_mean, s.bed_shear_wall
+            ),
+        );
+        row(
+            "secondary flow: W sign changes at mid-depth, region width / H",
+            format!(
+                "{}, {}",
+                s.secondary_sign_changes,
+                s.secondary_spacing_over_h
+                    .map_or("—".into(), |v| format!("{v:.2}"))
+            ),
+        );
+        row(
+            "D1: resistance / drive − 1",
+            format!("{} (drive {:.4e} N)", pct(s.d1), s.drive),
+        );
+        row("momentum change ΔP/(drive·Δt)", pct(s.momentum_change));
+        row("drag share of the resistance", pct(s.drag_share));
+        row(
+            "D3: wall share of the resistance (Yang–Lim H/(kB))",
+            format!(
+                "{:.1} % ({:.1} %)",
+                100.0 * s.wall_share,
+                100.0 * s.wall_share_yang_lim
+            ),
+        );
+        t
+    }
+
+    fn grid(&self, b: &Bins, f: &dyn Fn(&CellMean) -> f64) -> plot::Grid {
+        let (ny, nz) = (b.count[0], b.count[1]);
+        plot::Grid {
+            x_edges: (0..=ny)
+                .map(|i| (b.origin[0] + i as f64 * b.size[0]) / self.rough.width)
+                .collect(),
+            y_edges: (0..=nz)
+                .map(|j| self.y_hat(b.origin[1] + j as f64 * b.size[1]))
+                .collect(),
+            values: (0..nz)
+                .flat_map(|iz| (0..ny).map(move |iy| (iy, iz)))
+                .map(|(iy, iz)| {
+                    let m = b.cell(iy, iz).mean();
+                    if m.n > 0.0 {
+                        f(&m)
+                    } else {
+                        f64::NAN
+                    }
+                })
+                .collect(),
+        }
+    }
+
+    fn plots(&self, out: &Path) -> Result<Vec<PathBuf>> {
+        let mut files = Vec::new();
+        let rows = self.centreline_rows();
+        let col = |k: usize| -> Vec<(f64, f64)> {
+            rows.iter()
+                .filter(|r| r[k].is_finite())
+                .map(|r| (r[k], r[1]))
+                .collect()
+        };
+        let p = out.join("centreline_U.svg");
+        plot::write_svg(
+            &p,
+            &PlotSpec {
+                title: "Centreline velocity (t-averaged over the window)".into(),
+                x_label: "U (m/s)".into(),
+                y_label: "ŷ = (z − y0)/h_w".into(),
+                ..Default::default()
+            },
+            &[
+                Series::new("SPH", col(2), Style::Markers),
+                Series::new("log law (Table 1 u*, k_s)", col(3), Style::Dashed),
+            ],
+        )?;
+        files.push(p);
+        let p = out.join("centreline_tau.svg");
+        plot::write_svg(
+            &p,
+            &PlotSpec {
+                title: "Centreline shear stress / τ_b".into(),
+                x_label: "τ / τ_b".into(),
+                y_label: "ŷ".into(),
+                ..Default::default()
+            },
+            &[
+                Series::new(
+                    "SPS + viscous",
+                    col(4)
+                        .iter()
+                        .zip(col(5))
+                        .map(|(a, b)| (a.0 + b.0, a.1))
+                        .collect(),
+                    Style::Markers,
+                ),
+                Series::new("total (with resolved −ρu′w′)", col(7), Style::Line),
+                Series::new("ρ g S0 (H − z)", col(8), Style::Dashed),
+            ],
+        )?;
+        files.push(p);
+        let p = out.join("bed_shear.svg");
+        let bs: Vec<(f64, f64)> = self
+            .bed_shear()
+            .into_iter()
+            .map(|(y, t)| (y / self.rough.width, t))
+            .collect();
+        plot::write_svg(
+            &p,
+            &PlotSpec {
+                title: "Lateral bed shear at the crest (SPS + viscous)".into(),
+                x_label: "y / B".into(),
+                y_label: "τ / τ_b".into(),
+                ..Default::default()
+            },
+            &[
+                Series::new("SPH", bs, Style::Line),
+                Series::new("τ_b", vec![(0.0, 1.0), (1.0, 1.0)], Style::Dashed),
+            ],
+        )?;
+        files.push(p);
+        let p = out.join("bulk.svg");
+        let mut series = vec![Series::new("Ū(t) = Σmu/Σm", self.bulk.clone(), Style::Line)];
+        if self.rough.u_bulk > 0.0 {
+            let t1 = self.bulk.last().map_or(1.0, |b| b.0);
+            series.push(Series::new(
+                "Table 1",
+                vec![(0.0, self.rough.u_bulk), (t1, self.rough.u_bulk)],
+                Style::Dashed,
+            ));
+        }
+        plot::write_svg(
+            &p,
+            &PlotSpec {
+                title: "Bulk velocity".into(),
+                x_label: "t (s)".into(),
+                y_label: "Ū (m/s)".into(),
+                ..Default::default()
+            },
+            &series,
+        )?;
+        files.push(p);
+        let um = self.summary.u_max.max(1e-30);
+        let tb = self.summary.tau_b;
+        type Field = (&'static str, &'static str, fn(&CellMean, f64, f64) -> f64);
+        let fields: [Field; 4] = [
+            ("U", "U / U_max", |m, um, _| m.u[0] / um),
+            ("V", "V / U_max (lateral)", |m, um, _| m.u[1] / um),
+            ("W", "W / U_max (vertical)", |m, um, _| m.u[2] / um),
+            ("tau", "τ_xz / τ_b (SPS + viscous)", |m, _, tb| {
+                (m.tau_xz[0] + m.tau_xz[1]) / tb
+            }),
+        ];
+        for (bins, tag, what) in [
+            (&self.section, "", "window average"),
+            (&self.map, "_last", "last map window"),
+        ] {
+            for (name, label, f) in fields {
+                let grid = self.grid(bins, &|m| f(m, um, tb));
+                let p = out.join(format!("map_{name}{tag}.svg"));
+                plot::write_heatmap_svg(
+                    &p,
+                    &PlotSpec {
+                        title: format!("{label}, {what}"),
+                        x_label: "y / B".into(),
+                        y_label: "ŷ".into(),
+                        ..Default::default()
+                    },
+                    &grid,
+                    &[],
+                )?;
+                files.push(p);
+            }
+        }
+        Ok(files)
+    }
+}

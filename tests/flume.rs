@@ -1,0 +1,208 @@
+//! The rough flume of Gabreil et al. (2022) end to end on a narrow, coarse channel
+//! (`tests/flume_ci.txt`: condition 1's depth, slope and roughness in a 0.1 m wide channel,
+//! dx = 7.3 mm, 2,736 particles, 0.6 s): the case grammar and INDAT block, the generator's
+//! lattice and initial state, the force balance of the run (FLUME_FORCES) and `sphysics
+//! stats`.
+
+mod common;
+
+use sphysics::io::flume_forces::FlumeForces;
+use sphysics::io::indat::{Indat, RoughChannel};
+use sphysics::io::part::Particles;
+use sphysics::io::Dim;
+use sphysics::post::stats::{compute, StatsOptions};
+use sphysics::solver::run::{run, RunOptions};
+use std::path::Path;
+
+const CASE: &str = "tests/flume_ci.txt";
+
+#[test]
+fn legacy_indat_has_no_block_and_a_broken_block_is_located() {
+    let p = common::fixtures().join("sphysics3d_case5/INDAT");
+    let d = Indat::read(&p).unwrap();
+    assert_eq!(d.extra.len(), 6);
+    assert_eq!(d.rough_channel(&p).unwrap(), None);
+    // A block cut short after its tag: an error naming the record.
+    let (g, dir) = common::generate_into(Path::new(CASE), Dim::Three, "flume_indat");
+    let text = std::fs::read_to_string(dir.join("INDAT")).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 53 + RoughChannel::RECORDS);
+    let cut = lines[..60].join("\n") + "\n";
+    let e = Indat::parse(Path::new("INDAT"), &cut)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("INDAT:") && e.contains("rough-channel block"),
+        "{e}"
+    );
+    let bad = text.replacen("2022.0000000000000", "2021.0000000000000", 1);
+    let e = Indat::parse(Path::new("INDAT"), &bad)
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("INDAT:54:"), "{e}");
+    // The block reads back as written.
+    let r = g.indat.rough_channel(Path::new("INDAT")).unwrap().unwrap();
+    let back = Indat::read(&dir.join("INDAT")).unwrap();
+    assert_eq!(back.rough_channel(&dir.join("INDAT")).unwrap(), Some(r));
+    assert_eq!(r.mixing, 1);
+    assert!(
+        (r.gravity[0] / -r.gravity[2] - 0.004).abs() < 1e-12,
+        "tan θ = S0"
+    );
+    assert!((r.gravity[0].hypot(r.gravity[2]) - 9.81f32 as f64).abs() < 1e-6);
+    assert!((r.k - (1.0 + (1.0 - 2.0 * 0.044 / r.width).sqrt())).abs() < 1e-12);
+    assert_eq!((r.h_d, r.c_d, r.sampling), (0.008, 0.45, 1));
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn generator_lays_a_periodic_channel_with_the_power_law_and_hydrostatic_density() {
+    let (g, dir) = common::generate_into(Path::new(CASE), Dim::Three, "flume_gen");
+    let d = &g.indat;
+    let dx = 0.0073;
+    let (nx, ny, nz) = (18usize, 14usize, 6usize);
+    let nb = d.nb as usize;
+    assert_eq!(d.np as usize - nb, nx * (ny - 1) * nz, "fluid lattice");
+    assert_eq!(nb, nx * (ny - 1) * 2 + 2 * nx * 2 * (nz + 4 + 2));
+    assert_eq!((d.i_periodic_x, d.i_periodic_y, d.i_periodic_z), (1, 0, 0));
+    let p = &g.particles;
+    let umax = 0.25 * 3.8 / 2.8;
+    let (rho0, b) = (1000.0, f64::from(d.b));
+    for a in nb..p.len() {
+        let (y, z) = (p.y[a], p.z[a]);
+        assert!(y > 0.5 * dx && y < ny as f64 * dx - 0.5 * dx && z > 0.5 * dx);
+        let u = umax * (z / 0.044).min(1.0).powf(1.0 / 2.8);
+        assert!((p.u[a] - u).abs() < 1e-12, "power law at z = {z}");
+        assert_eq!((p.v[a], p.w[a]), (0.0, 0.0));
+        let rho = rho0 * (1.0 + rho0 * 9.81 * (nz as f64 * dx - z) / b).powf(1.0 / 7.0);
+        assert!((p.rho[a] - rho).abs() < 1e-3, "hydrostatic at z = {z}");
+    }
+    // The streamwise spacing closes the period: columns at (i + ½) dx, i < nx.
+    let xs: Vec<f64> = (0..p.len()).map(|a| p.x[a]).collect();
+    let max = xs.iter().cloned().fold(f64::MIN, f64::max);
+    let min = xs.iter().cloned().fold(f64::MAX, f64::min);
+    assert!((max - min - (nx as f64 - 1.0) * dx).abs() < 1e-12);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
+    let (g, dir) = common::generate_into(Path::new(CASE), Dim::Three, "flume_run");
+    let s = run(&RunOptions {
+        dir: dir.clone(),
+        ..Default::default()
+    })
+    .unwrap();
+    assert_eq!(s.lost, 0);
+    let ff = FlumeForces::read(&dir.join("FLUME_FORCES")).unwrap();
+    assert!(ff.rows.len() >= 29, "{} rows", ff.rows.len());
+    let mass0: f64 = g.particles.m[g.indat.nb as usize..].iter().sum();
+    let p0: f64 = (g.indat.nb as usize..g.particles.len())
+        .map(|a| g.particles.m[a] * g.particles.u[a])
+        .sum();
+    // The impulse of drive minus resistance (drag + the force on the walls and the bed) is the
+    // fluid's momentum change: nothing else (XSPH, the density filter, the periodic wrap)
+    // may change it. Checked row by row, each row's interval against its momentum step.
+    let mut prev = p0;
+    let mut impulse_total = 0.0;
+    for r in &ff.rows {
+        assert!(
+            (r.mass / mass0 - 1.0).abs() < 1e-6,
+            "mass is conserved (IPART holds 8 digits)"
+        );
+        let impulse = (r.drive - r.resistance()) * r.interval;
+        let dp = r.px - prev;
+        assert!(
+            (dp - impulse).abs() < 0.05 * r.drive * r.interval,
+            "t = {}: ΔP = {dp:e} but the forces give {impulse:e}",
+            r.time
+        );
+        impulse_total += r.drive * r.interval;
+        prev = r.px;
+    }
+    // Over the whole run the balance closes to 1% of the drive's impulse.
+    let last = ff.rows.last().unwrap();
+    let res_impulse: f64 = ff.rows.iter().map(|r| r.resistance() * r.interval).sum();
+    let d1 = (impulse_total - res_impulse - (last.px - p0)) / impulse_total;
+    assert!(d1.abs() < 0.01, "D1 with the momentum change: {d1}");
+    // The resistance is of the drive's order from the start (the flow starts at Table 1's
+    // bulk velocity; at H/dx = 6 the layer-averaged drag makes it 1.6 × the drive over the
+    // first 0.6 s, and the flow slows down).
+    let share = res_impulse / impulse_total;
+    assert!(share > 0.2 && share < 3.0, "resistance / drive = {share}");
+    // stats: its D1 and momentum-change terms are the same balance, and its bulk velocity is
+    // FLUME_FORCES's.
+    let out = dir.join("stats");
+    let st = compute(&StatsOptions {
+        dir: dir.clone(),
+        from: 0.3,
+        to: 0.6,
+        bin: None,
+        map_window: 0.2,
+        out: out.clone(),
+        plots: true,
+    })
+    .unwrap();
+    let sm = &st.summary;
+    assert!((sm.d1 + sm.momentum_change).abs() < 0.01, "{sm:?}");
+    assert!(sm.frames >= 14, "{} frames", sm.frames);
+    let ub = last.px / last.mass;
+    assert!(sm.u_bulk > 0.2 && sm.u_bulk < 0.35 && (sm.u_bulk - ub).abs() < 0.01);
+    // The SPS stress is resolved: positive and of the order of τ_b at the crest; zero
+    // lateral-wall bins are the only empty ones in the crest row.
+    assert!(
+        sm.crest_tau_over_tau_b > 0.05 && sm.crest_tau_over_tau_b < 2.0,
+        "{sm:?}"
+    );
+    assert!(sm.wall_share > 0.0 && sm.wall_share < 1.0);
+    let files = st.write(&out, true).unwrap();
+    for name in [
+        "centreline.csv",
+        "section.csv",
+        "summary.json",
+        "map_U.svg",
+        "bulk.svg",
+    ] {
+        assert!(files.iter().any(|f| f.ends_with(name)), "{name}");
+    }
+    let centre = std::fs::read_to_string(out.join("centreline.csv")).unwrap();
+    assert!(centre.lines().count() >= 4, "{centre}");
+    let parts = Particles::read(&dir.join("EPART"), Some(Dim::Three)).unwrap();
+    assert_eq!(parts.len(), g.particles.len());
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn every_shipped_flume_case_parses_and_the_coarse_ones_generate_their_documented_size() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("legacy_inputs/flume");
+    let opts = sphysics::case::parse::ParseOptions {
+        dim: Dim::Three,
+        ..Default::default()
+    };
+    let mut n = 0;
+    for (name, np, nb) in [
+        ("Flume1_coarse", 21_264, 5_328),
+        ("Flume2_coarse", 24_192, 5_724),
+        ("Flume3_coarse", 26_164, 6_014),
+        ("Flume4_coarse", 29_304, 6_408),
+    ] {
+        for tail in ["", "_stockSPS"] {
+            let case = sphysics::case::Case::read(&dir.join(format!("{name}{tail}.txt")), &opts)
+                .unwrap_or_else(|e| panic!("{e}"));
+            assert!(
+                case.warnings.is_empty(),
+                "{name}{tail}: {:?}",
+                case.warnings
+            );
+            assert_eq!(case.viscosity, if tail.is_empty() { 4 } else { 3 });
+            let g = sphysics::gen::generate(&case).unwrap();
+            assert_eq!((g.indat.np, g.indat.nb), (np, nb), "{name}{tail}");
+            n += 1;
+        }
+        let paper = name.replace("coarse", "paper");
+        let c = sphysics::case::Case::read(&dir.join(format!("{paper}.txt")), &opts).unwrap();
+        assert!(c.warnings.is_empty());
+        n += 1;
+    }
+    assert_eq!(n, 12);
+}
