@@ -20,6 +20,8 @@
 //! * **D1**: the time-averaged resistance (drag + force on the walls and bed) over the drive
 //!   Σ m g_x; **D3**: the wall share of the resistance against the Yang & Lim division-line
 //!   areas, 2A_w/A = H/(kB).
+//! * **Secondary cells**: sign changes across the width of the mean vertical velocity W at
+//!   mid-depth, smoothed over ±H/4, and the mean width of the up-/down-flow regions over H.
 
 use std::path::{Path, PathBuf};
 
@@ -239,7 +241,8 @@ pub struct Summary {
     pub bed_shear_mean: f64,
     /// Mean of the two bins next to the walls.
     pub bed_shear_wall: f64,
-    /// Sign changes of the mean vertical velocity W across the width at mid-depth.
+    /// Sign changes of the mean vertical velocity W across the width at mid-depth (W
+    /// smoothed over ±H/4).
     pub secondary_sign_changes: usize,
     /// Mean width of the up-/down-flow regions between them, in units of H.
     pub secondary_spacing_over_h: Option<f64>,
@@ -483,8 +486,16 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
             (m.n > 0.0).then_some(m.u[2])
         })
         .collect();
-    let crossings: Vec<usize> = (1..w_mid.len())
-        .filter(|&i| w_mid[i - 1].signum() != w_mid[i].signum())
+    // Smoothed over ±H/4 so that particle noise does not count as cells.
+    let half = ((0.25 * depth / by).round() as usize).max(1);
+    let w_smooth: Vec<f64> = (0..w_mid.len())
+        .map(|i| {
+            let (a, b) = (i.saturating_sub(half), (i + half + 1).min(w_mid.len()));
+            w_mid[a..b].iter().sum::<f64>() / (b - a) as f64
+        })
+        .collect();
+    let crossings: Vec<usize> = (1..w_smooth.len())
+        .filter(|&i| w_smooth[i - 1].signum() != w_smooth[i].signum())
         .collect();
     let spacing = (crossings.len() >= 2).then(|| {
         let span = (crossings[crossings.len() - 1] - crossings[0]) as f64 * by;
@@ -895,5 +906,49 @@ impl FlumeStats {
             }
         }
         Ok(files)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(y: f64, z: f64, u: [f64; 3]) -> Sample {
+        Sample {
+            y,
+            z,
+            u,
+            p: 100.0,
+            rho: 1000.0,
+            sps_xz: 2.0,
+            sps_xy: 0.0,
+            visc_xz: 0.5,
+            visc_xy: 0.0,
+        }
+    }
+
+    #[test]
+    fn bin_means_and_reynolds_stress_about_the_bin_mean() {
+        let mut b = Bins::new([0.0, 0.0], [0.01, 0.01], [2, 3]);
+        // Two samples in bin (1, 2): u = 1 ± a, w = ±a → −ρ⟨u′w′⟩ = −ρ a².
+        let a = 0.1;
+        b.add(&sample(0.015, 0.025, [1.0 + a, 0.0, a]));
+        b.add(&sample(0.015, 0.025, [1.0 - a, 0.0, -a]));
+        // Outside the bins: ignored.
+        b.add(&sample(0.025, 0.025, [9.0, 9.0, 9.0]));
+        b.add(&sample(-0.001, 0.005, [9.0, 9.0, 9.0]));
+        let m = b.cell(1, 2).mean();
+        assert_eq!(m.n, 2.0);
+        assert!((m.u[0] - 1.0).abs() < 1e-15 && m.u[2].abs() < 1e-15);
+        assert!(
+            (m.tau_xz[2] + 1000.0 * a * a).abs() < 1e-9,
+            "{:?}",
+            m.tau_xz
+        );
+        assert_eq!((m.tau_xz[0], m.tau_xz[1], m.p), (2.0, 0.5, 100.0));
+        assert!((m.uu - a * a).abs() < 1e-12);
+        assert_eq!(b.cells.iter().map(|c| c.n).sum::<f64>(), 2.0);
+        assert_eq!(b.centre(1, 2), [0.015, 0.025]);
+        assert_eq!(Cell::default().mean(), CellMean::default());
     }
 }
