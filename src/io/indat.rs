@@ -296,9 +296,12 @@ impl RoughChannel {
 
     /// τ_b = ρ0 g (H − h_d) S0, the bed-shear scale (Pa).
     pub fn tau_b(&self, rho0: f64) -> f64 {
-        let g =
-            (self.gravity[0].powi(2) + self.gravity[1].powi(2) + self.gravity[2].powi(2)).sqrt();
-        rho0 * g * (self.depth - self.h_d) * self.slope
+        rho0 * self.g() * (self.depth - self.h_d) * self.slope
+    }
+
+    /// |g| (m/s²).
+    pub fn g(&self) -> f64 {
+        (self.gravity[0].powi(2) + self.gravity[1].powi(2) + self.gravity[2].powi(2)).sqrt()
     }
 }
 

@@ -285,6 +285,18 @@ pub struct FlumeStats {
     pub summary: Summary,
 }
 
+/// The rough log law U = (u*/κ) ln(30 z/k_s) with the measured u* and k_s, z from the
+/// numerical bed (§6.9); None where it is undefined (unknown u* or k_s, or z ≤ k_s/30).
+fn log_law(r: &RoughChannel, z: f64) -> Option<f64> {
+    (r.u_star > 0.0 && r.k_s > 0.0 && z > r.k_s / 30.0)
+        .then(|| r.u_star / KAPPA * (30.0 * z / r.k_s).ln())
+}
+
+/// The analytical total shear stress ρ0 g S0 (H − z) (Pa).
+fn tau_line(r: &RoughChannel, rho0: f64, z: f64) -> f64 {
+    rho0 * r.g() * r.slope * (r.depth - z)
+}
+
 fn stats_error(dir: &Path, what: &str, expected: &str, found: String) -> Error {
     Error::parse(Location::new(dir.join("INDAT"), 0), what, expected, found)
 }
@@ -435,12 +447,6 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         .map_or(0.0, |r| r.px);
     let p_end = win.last().map_or(0.0, |r| r.px);
     let tau_b = rough.tau_b(rho0);
-    let g = (rough.gravity[0].powi(2) + rough.gravity[2].powi(2)).sqrt();
-    let tau_line = |z: f64| rho0 * g * rough.slope * (depth - z);
-    let log_law = |z: f64| {
-        (rough.u_star > 0.0 && rough.k_s > 0.0 && z > rough.k_s / 30.0)
-            .then(|| rough.u_star / KAPPA * (30.0 * z / rough.k_s).ln())
-    };
     // Centreline errors above the crest.
     let (mut eu, mut nu_, mut et, mut ett, mut nt) = (0.0, 0, 0.0, 0.0, 0);
     let mut crest_tau = f64::NAN;
@@ -453,12 +459,13 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         if crest_tau.is_nan() {
             crest_tau = (m.tau_xz[0] + m.tau_xz[1]) / tau_b;
         }
-        if let Some(ul) = log_law(z) {
+        if let Some(ul) = log_law(&rough, z) {
             eu += (m.u[0] - ul).abs() / ul;
             nu_ += 1;
         }
-        et += (m.tau_xz[0] + m.tau_xz[1] - tau_line(z)).abs() / tau_b;
-        ett += (m.tau_xz.iter().sum::<f64>() - tau_line(z)).abs() / tau_b;
+        let line = tau_line(&rough, rho0, z);
+        et += (m.tau_xz[0] + m.tau_xz[1] - line).abs() / tau_b;
+        ett += (m.tau_xz.iter().sum::<f64>() - line).abs() / tau_b;
         nt += 1;
     }
     // Lateral bed shear at the crest.
@@ -598,19 +605,14 @@ impl FlumeStats {
     pub fn centreline_rows(&self) -> Vec<[f64; 9]> {
         let r = &self.rough;
         let tb = self.summary.tau_b;
-        let g = (r.gravity[0].powi(2) + r.gravity[2].powi(2)).sqrt();
         (0..self.centre.count[1])
             .filter_map(|iz| {
                 let z = self.centre.centre(0, iz)[1];
                 let m = self.centre.cell(0, iz).mean();
                 (m.n > 0.0 && z <= r.depth).then(|| {
-                    let ul = if r.u_star > 0.0 && r.k_s > 0.0 && z > r.k_s / 30.0 {
-                        r.u_star / KAPPA * (30.0 * z / r.k_s).ln()
-                    } else {
-                        f64::NAN
-                    };
+                    let ul = log_law(r, z).unwrap_or(f64::NAN);
                     let line = if z >= r.h_d {
-                        self.rho0 * g * r.slope * (r.depth - z) / tb
+                        tau_line(r, self.rho0, z) / tb
                     } else {
                         f64::NAN
                     };
