@@ -204,6 +204,8 @@ struct RoughRun {
     last_drag: [f64; 2],
     /// Time integrals since the last row (`interval` = their length).
     sums: FlumeRow,
+    /// Σ m g_x over the active fluid, with the parked count it was summed at.
+    drive: Option<(usize, f64)>,
 }
 
 /// Adds the roughness drag to the fluid accelerations; returns −Σ m a_drag,x over the bed
@@ -456,6 +458,7 @@ impl<const D: usize> Sim<D> {
                     dx: d.dx,
                     last_drag: [0.0; 2],
                     sums: FlumeRow::default(),
+                    drive: None,
                 })
             }
             None => None,
@@ -622,12 +625,20 @@ impl<const D: usize> Sim<D> {
                 bed += f;
             }
         }
-        let mut drive = 0.0;
-        for a in s.nb..s.len() {
-            if s.iflag[a] == 1 {
-                drive += s.m[a] * self.g[0];
+        // Σ m g_x changes only when a particle is parked: recomputed then, not every step.
+        let drive = match rr.drive {
+            Some((lost, d)) if lost == self.lost => d,
+            _ => {
+                let mut d = 0.0;
+                for a in s.nb..s.len() {
+                    if s.iflag[a] == 1 {
+                        d += s.m[a] * self.g[0];
+                    }
+                }
+                rr.drive = Some((self.lost, d));
+                d
             }
-        }
+        };
         let t = &mut rr.sums;
         t.interval += dt;
         t.drive += dt * drive;
