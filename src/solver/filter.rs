@@ -35,19 +35,11 @@ pub fn shepard<K: Kernel, const D: usize>(
                 return None;
             }
             let (mut sw, mut nw) = (w0 * st.vol[a], w0 * st.m[a]);
-            for &b in nl.of(a) {
-                let b = b as usize;
-                if b < nb {
-                    continue;
-                }
-                let r2 = per.delta(&st.x[a], &st.x[b]).norm_squared();
-                if r2 >= k.support2() || r2 <= 1e-18 {
-                    continue;
-                }
+            nl.each_within(a, &st.x, per, k.support2(), nb, |b, _, r2| {
                 let w = k.w(r2.sqrt());
                 sw += w * st.vol[b];
                 nw += w * st.m[b];
-            }
+            });
             Some(nw / sw)
         })
         .collect();
@@ -78,31 +70,29 @@ pub fn mls<K: Kernel, const D: usize>(s: &mut State<D>, nl: &Neighbours, k: &K, 
             let n = D + 1;
             let mut m = DMatrix::<f64>::zeros(n, n);
             m[(0, 0)] = w0 * st.vol[a];
-            for &b in nl.of(a) {
-                let b = b as usize;
-                if b < nb {
-                    continue;
-                }
-                let d: SVector<f64, D> = per.delta(&st.x[a], &st.x[b]);
-                let r2 = d.norm_squared();
-                if r2 >= k.support2() || r2 <= 1e-18 {
-                    continue;
-                }
-                let w = k.w(r2.sqrt()) * st.vol[b];
-                let mut v = vec![1.0; n];
-                for i in 0..D {
-                    v[i + 1] = d[i];
-                }
-                for i in 0..n {
-                    for j in 0..n {
-                        if i == 0 && j == 0 {
-                            m[(0, 0)] += w;
-                        } else {
-                            m[(i, j)] += w * v[i] * v[j];
+            nl.each_within(
+                a,
+                &st.x,
+                per,
+                k.support2(),
+                nb,
+                |b, d: SVector<f64, D>, r2| {
+                    let w = k.w(r2.sqrt()) * st.vol[b];
+                    let mut v = vec![1.0; n];
+                    for i in 0..D {
+                        v[i + 1] = d[i];
+                    }
+                    for i in 0..n {
+                        for j in 0..n {
+                            if i == 0 && j == 0 {
+                                m[(0, 0)] += w;
+                            } else {
+                                m[(i, j)] += w * v[i] * v[j];
+                            }
                         }
                     }
-                }
-            }
+                },
+            );
             mls_beta(&m)
         })
         .collect();
@@ -114,23 +104,14 @@ pub fn mls<K: Kernel, const D: usize>(s: &mut State<D>, nl: &Neighbours, k: &K, 
             }
             let beta = &betas[a];
             let mut rho = beta[0] * w0 * st.m[a];
-            for &b in nl.of(a) {
-                let b = b as usize;
-                if b < nb {
-                    continue;
-                }
-                let d = per.delta(&st.x[a], &st.x[b]);
-                let r2 = d.norm_squared();
-                if r2 >= k.support2() || r2 <= 1e-18 {
-                    continue;
-                }
+            nl.each_within(a, &st.x, per, k.support2(), nb, |b, d, r2| {
                 let w = k.w(r2.sqrt());
                 let mut c = beta[0];
                 for i in 0..D {
                     c += beta[i + 1] * d[i];
                 }
                 rho += st.m[b] * c * w;
-            }
+            });
             Some(rho)
         })
         .collect();

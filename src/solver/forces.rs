@@ -48,17 +48,11 @@ pub fn kgc_matrices<K: Kernel, const D: usize>(
                 return SMatrix::identity();
             }
             let mut m = SMatrix::<f64, D, D>::zeros();
-            for &b in nl.of(a) {
-                let b = b as usize;
-                let d = per.delta(&s.x[a], &s.x[b]);
-                let r2 = d.norm_squared();
-                if r2 >= k.support2() || r2 <= 1e-18 {
-                    continue;
-                }
+            nl.each_within(a, &s.x, per, k.support2(), 0, |b, d, r2| {
                 let r = r2.sqrt();
                 let g = k.f(r) * d;
                 m -= s.vol[b] * g * d.transpose();
-            }
+            });
             kgc_inverse(&m)
         })
         .collect()
@@ -117,13 +111,7 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
             } else {
                 0.0
             };
-            for &b in nl.of(a) {
-                let b = b as usize;
-                let d = per.delta(&st.x[a], &st.x[b]);
-                let r2 = d.norm_squared();
-                if r2 >= support2 || r2 <= 1e-18 {
-                    continue;
-                }
+            nl.each_within(a, &st.x, per, support2, 0, |b, d, r2| {
                 r.pairs += 1;
                 let dist = r2.sqrt();
                 let (w, fr) = k.wf(dist);
@@ -165,7 +153,7 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
                 if V::SPS {
                     r.grad -= st.vol[b] * dv * g.transpose();
                 }
-            }
+            });
             r
         })
         .collect();
@@ -239,16 +227,10 @@ pub fn velocity_gradients<K: Kernel, C: Correction<D>, const D: usize>(
                 return grad;
             }
             let la = if kgc.is_empty() { &identity } else { &kgc[a] };
-            for &b in nl.of(a) {
-                let b = b as usize;
-                let d = per.delta(&s.x[a], &s.x[b]);
-                let r2 = d.norm_squared();
-                if r2 >= k.support2() || r2 <= 1e-18 {
-                    continue;
-                }
+            nl.each_within(a, &s.x, per, k.support2(), 0, |b, d, r2| {
                 let g = C::grad(la, k.f(r2.sqrt()) * d);
                 grad -= s.vol[b] * (s.v[a] - s.v[b]) * g.transpose();
-            }
+            });
             grad
         })
         .collect()
@@ -289,16 +271,7 @@ pub fn vorticity<K: Kernel, C: Correction<D>, const D: usize>(
                 return w;
             }
             let la = if kgc.is_empty() { &identity } else { &kgc[a] };
-            for &b in nl.of(a) {
-                let b = b as usize;
-                if b < s.nb {
-                    continue;
-                }
-                let d = per.delta(&s.x[a], &s.x[b]);
-                let r2 = d.norm_squared();
-                if r2 >= k.support2() || r2 <= 1e-18 {
-                    continue;
-                }
+            nl.each_within(a, &s.x, per, k.support2(), s.nb, |b, d, r2| {
                 let g = C::grad(la, k.f(r2.sqrt()) * d);
                 let dv = s.v[a] - s.v[b];
                 let f = s.m[b] / s.rho[a];
@@ -309,7 +282,7 @@ pub fn vorticity<K: Kernel, C: Correction<D>, const D: usize>(
                 } else {
                     w[0] += f * (dv[1] * g[0] - dv[0] * g[1]);
                 }
-            }
+            });
             w
         })
         .collect();

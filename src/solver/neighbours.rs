@@ -58,6 +58,33 @@ impl Neighbours {
         &self.list[self.start[a]..self.start[a + 1]]
     }
 
+    /// Calls `f(b, r_a − r_b, |r_a − r_b|²)` for each listed neighbour b ≥ `from` of particle
+    /// a (`from` = 0 for all, nb for fluid only) inside the kernel support,
+    /// 1e-18 < r² < `support2`, in list order: the pair filter every pair loop shares.
+    #[inline(always)]
+    pub fn each_within<const D: usize>(
+        &self,
+        a: usize,
+        x: &[SVector<f64, D>],
+        per: &Periodic<D>,
+        support2: f64,
+        from: usize,
+        mut f: impl FnMut(usize, SVector<f64, D>, f64),
+    ) {
+        for &b in self.of(a) {
+            let b = b as usize;
+            if b < from {
+                continue;
+            }
+            let d = per.delta(&x[a], &x[b]);
+            let r2 = d.norm_squared();
+            if r2 >= support2 || r2 <= 1e-18 {
+                continue;
+            }
+            f(b, d, r2);
+        }
+    }
+
     /// Average list length.
     pub fn mean(&self) -> f64 {
         self.list.len() as f64 / (self.start.len().max(2) - 1) as f64
