@@ -1,8 +1,10 @@
-//! The rough flume of Gabreil et al. (2022) end to end on a narrow, coarse channel
-//! (`tests/flume_ci.txt`: condition 1's depth, slope and roughness in a 0.1 m wide channel,
-//! dx = 7.3 mm, 2,736 particles, 0.6 s): the case grammar and INDAT block, the generator's
-//! lattice and initial state, the force balance of the run (FLUME_FORCES) and `sphysics
-//! stats`.
+//! The rough flume of Gabreil et al. (2022) end to end. The case grammar, INDAT block and
+//! generator are checked on a narrow, coarse channel (`tests/flume_ci.txt`: condition 1's
+//! depth, slope and roughness in a 0.1 m wide channel, dx = 7.3 mm, 2,736 particles). The run,
+//! its momentum balance D1 and `sphysics stats` are checked on the flume's full 0.46 m width
+//! at the same dx (`tests/flume_ci_wide.txt`: 9,792 particles, c0 = 8 m/s, 2 s): the narrow
+//! channel is wall-dominated (a third of its section lies in the wall subregions) and is
+//! still slowing down after 5 s, while the wide one is stationary from about 0.9 s.
 
 mod common;
 
@@ -15,6 +17,8 @@ use sphysics::solver::run::{run, RunOptions};
 use std::path::Path;
 
 const CASE: &str = "tests/flume_ci.txt";
+/// The full-width channel that reaches a steady state in CI time.
+const CASE_WIDE: &str = "tests/flume_ci_wide.txt";
 
 #[test]
 fn legacy_indat_has_no_block_and_a_broken_block_is_located() {
@@ -87,7 +91,7 @@ fn generator_lays_a_periodic_channel_with_the_power_law_and_hydrostatic_density(
 
 #[test]
 fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
-    let (g, dir) = common::generate_into(Path::new(CASE), Dim::Three, "flume_run");
+    let (g, dir) = common::generate_into(Path::new(CASE_WIDE), Dim::Three, "flume_run");
     let s = run(&RunOptions {
         dir: dir.clone(),
         ..Default::default()
@@ -95,7 +99,7 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
     .unwrap();
     assert_eq!(s.lost, 0);
     let ff = FlumeForces::read(&dir.join("FLUME_FORCES")).unwrap();
-    assert!(ff.rows.len() >= 29, "{} rows", ff.rows.len());
+    assert!(ff.rows.len() >= 39, "{} rows", ff.rows.len());
     let mass0: f64 = g.particles.m[g.indat.nb as usize..].iter().sum();
     let p0: f64 = (g.indat.nb as usize..g.particles.len())
         .map(|a| g.particles.m[a] * g.particles.u[a])
@@ -125,18 +129,42 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
     let res_impulse: f64 = ff.rows.iter().map(|r| r.resistance() * r.interval).sum();
     let d1 = (impulse_total - res_impulse - (last.px - p0)) / impulse_total;
     assert!(d1.abs() < 0.01, "D1 with the momentum change: {d1}");
-    // The resistance is of the drive's order from the start (the flow starts at Table 1's
-    // bulk velocity; at H/dx = 6 the layer-averaged drag makes it 1.6 × the drive over the
-    // first 0.6 s, and the flow slows down).
-    let share = res_impulse / impulse_total;
-    assert!(share > 0.2 && share < 3.0, "resistance / drive = {share}");
-    // stats: its D1 and momentum-change terms are the same balance, and its bulk velocity is
-    // FLUME_FORCES's.
+    // D1 proper (ROUGH_CHANNEL_MODEL.md §8): once the flow is steady the drive Σ m g_x is
+    // carried by the drag and the reactions of the bed and the walls. The flow starts from the
+    // power law, whose near-bed speed gives 1.8 × the drive in resistance; by 0.9 s that has
+    // relaxed and Ū holds still. Over 1–2 s: D1 = +2.9%, Ū drifts by −0.34%.
+    let window: Vec<_> = ff
+        .rows
+        .iter()
+        .filter(|r| r.time > 1.0 + 0.01 && r.time <= 2.0 + 0.01)
+        .collect();
+    assert!(window.len() >= 19, "{} rows in 1-2 s", window.len());
+    let drive: f64 = window.iter().map(|r| r.drive * r.interval).sum();
+    let resist: f64 = window.iter().map(|r| r.resistance() * r.interval).sum();
+    let d1_steady = resist / drive - 1.0;
+    assert!(d1_steady.abs() < 0.05, "D1 over 1-2 s: {d1_steady}");
+    println!(
+        "D1 over 1-2 s: {:+.2}% (resistance {resist:.4e} N s, drive {drive:.4e} N s)",
+        100.0 * d1_steady
+    );
+    let ub = |r: &sphysics::io::flume_forces::FlumeRow| r.px / r.mass;
+    let (u_start, u_end) = (ub(window[0]), ub(window[window.len() - 1]));
+    assert!(
+        (u_end / u_start - 1.0).abs() < 0.01,
+        "Ū is stationary: {u_start} → {u_end}"
+    );
+    let first = &ff.rows[0];
+    assert!(
+        first.resistance() > 1.2 * first.drive,
+        "the power law starts out of balance: {first:?}"
+    );
+    // stats over the same window: its D1 is the same balance (and with the momentum change it
+    // closes), and its bulk velocity is FLUME_FORCES's.
     let out = dir.join("stats");
     let st = compute(&StatsOptions {
         dir: dir.clone(),
-        from: 0.3,
-        to: 0.6,
+        from: 1.0,
+        to: 2.0,
         bin: None,
         map_window: 0.2,
         out: out.clone(),
@@ -145,16 +173,17 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
     .unwrap();
     let sm = &st.summary;
     assert!((sm.d1 + sm.momentum_change).abs() < 0.01, "{sm:?}");
-    assert!(sm.frames >= 14, "{} frames", sm.frames);
-    let ub = last.px / last.mass;
-    assert!(sm.u_bulk > 0.2 && sm.u_bulk < 0.35 && (sm.u_bulk - ub).abs() < 0.01);
-    // The SPS stress is resolved: positive and of the order of τ_b at the crest; zero
-    // lateral-wall bins are the only empty ones in the crest row.
+    assert!((sm.d1 - d1_steady).abs() < 0.01, "{} vs {d1_steady}", sm.d1);
+    assert!(sm.frames >= 19, "{} frames", sm.frames);
+    assert!(sm.u_bulk_std_rel < 0.01, "{sm:?}");
+    assert!(sm.u_bulk > 0.25 && sm.u_bulk < 0.35 && (sm.u_bulk - ub(last)).abs() < 0.01);
+    // The SPS stress is resolved: positive and of the order of τ_b at the crest; in the wide
+    // channel the walls take a small share, of the order of Yang–Lim's H/(kB) = 5%.
     assert!(
         sm.crest_tau_over_tau_b > 0.05 && sm.crest_tau_over_tau_b < 2.0,
         "{sm:?}"
     );
-    assert!(sm.wall_share > 0.0 && sm.wall_share < 1.0);
+    assert!(sm.wall_share > 0.0 && sm.wall_share < 0.25, "{sm:?}");
     let files = st.write(&out, true).unwrap();
     for name in [
         "centreline.csv",
