@@ -176,6 +176,28 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
     assert!((sm.d1 - d1_steady).abs() < 0.01, "{} vs {d1_steady}", sm.d1);
     assert!(sm.frames >= 19, "{} frames", sm.frames);
     assert!(sm.u_bulk_std_rel < 0.01, "{sm:?}");
+    // The bed drag recomputed from the frames' particles is the solver's (FLUME_FORCES
+    // averages over each interval, the frames sample its ends).
+    assert!(
+        (sm.bed_drag_frames / sm.bed_drag - 1.0).abs() < 0.1,
+        "bed drag {} from the frames, {} from FLUME_FORCES",
+        sm.bed_drag_frames,
+        sm.bed_drag
+    );
+    // Part of the first layer sinks towards the DBC bed (REPORT.md); within 1-2 s it is
+    // still a minority of the layer.
+    assert!(
+        (0.0..0.5).contains(&sm.sunk_share) && (0.0..=1.0).contains(&sm.sunk_drag_share),
+        "{sm:?}"
+    );
+    println!(
+        "bed drag {:.4e} N (frames {:.4e}); first layer below 0.8 dx: {:.1}% (last {:.1}%), {:.1}% of the bed drag",
+        sm.bed_drag,
+        sm.bed_drag_frames,
+        100.0 * sm.sunk_share,
+        100.0 * sm.sunk_share_last,
+        100.0 * sm.sunk_drag_share
+    );
     assert!(sm.u_bulk > 0.25 && sm.u_bulk < 0.35 && (sm.u_bulk - ub(last)).abs() < 0.01);
     // The SPS stress is resolved: positive and of the order of τ_b at the crest; in the wide
     // channel the walls take a small share, of the order of Yang–Lim's H/(kB) = 5%.

@@ -33,7 +33,7 @@ use crate::io::part::Particles;
 use crate::io::Dim;
 use crate::post::frames::{self, FrameKind};
 use crate::post::plot::{self, PlotSpec, Series, Style};
-use crate::solver::rough::KAPPA;
+use crate::solver::rough::{Roughness, Subregion, KAPPA};
 
 /// What `sphysics stats` does.
 #[derive(Debug, Clone)]
@@ -262,6 +262,46 @@ pub struct Summary {
     pub wall_share: f64,
     /// Yang & Lim's wall share 2A_w/A = H/(kB).
     pub wall_share_yang_lim: f64,
+    /// Bed drag averaged over the window from FLUME_FORCES (N).
+    pub bed_drag: f64,
+    /// The bed drag recomputed from each frame's particles, averaged over the frames (N).
+    pub bed_drag_frames: f64,
+    /// Share of the first layer (fluid below 1.5 dx) that has sunk below 0.8 dx, averaged
+    /// over the frames: the DBC bed letting the layer down into the roughness layer.
+    pub sunk_share: f64,
+    /// The same at the last frame.
+    pub sunk_share_last: f64,
+    /// The sunk particles' share of the recomputed bed drag, averaged over the frames.
+    pub sunk_drag_share: f64,
+}
+
+/// Per-frame sums of the near-bed diagnostic.
+#[derive(Debug, Default)]
+struct NearBed {
+    frames: f64,
+    share: f64,
+    share_last: f64,
+    bed_drag: f64,
+    drag_share: f64,
+}
+
+impl NearBed {
+    /// A fluid particle of the first layer counts as sunk below this many dx.
+    const SUNK: f64 = 0.8;
+
+    /// Adds one frame's [first layer, sunk, bed drag, sunk's bed drag].
+    fn add(&mut self, f: [f64; 4], last: bool) {
+        let share = f[1] / f[0].max(1.0);
+        self.frames += 1.0;
+        self.share += share;
+        if last {
+            self.share_last = share;
+        }
+        self.bed_drag += f[2];
+        if f[2] > 0.0 {
+            self.drag_share += f[3] / f[2];
+        }
+    }
 }
 
 /// Everything `stats` computes.
@@ -375,14 +415,34 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     }
     let t_last = chosen.iter().map(|c| c.0).fold(f64::MIN, f64::max);
     let mut fluid_particles = 0;
+    let roughness = Roughness::of(&rough, d.dx);
+    let mut near = NearBed::default();
     for (t, f) in &chosen {
         let parts = Particles::read(&f.path, Some(Dim::Three))?;
         let snap = crate::solver::run::stress_snapshot::<3>(&d, dir, &parts)?;
         let s = &snap.state;
         fluid_particles = s.len() - s.nb;
         let in_map = *t >= t_last - o.map_window - eps;
+        let mut frame = [0.0; 4];
         for a in s.nb..s.len() {
             let (x, v) = (s.x[a], s.v[a]);
+            // The first layer and the part of it that has sunk towards the bed, with their
+            // bed drag recomputed from the frame.
+            let sunk = x[2] < NearBed::SUNK * d.dx;
+            if x[2] < 1.5 * d.dx {
+                frame[0] += 1.0;
+                frame[1] += f64::from(u8::from(sunk));
+            }
+            if let Some(rg) = &roughness {
+                let (acc, region) = rg.acceleration(x[0], x[1], x[2], [v[0], v[1], v[2]], width);
+                if region == Subregion::Bed {
+                    let fx = -s.m[a] * acc[0];
+                    frame[2] += fx;
+                    if sunk {
+                        frame[3] += fx;
+                    }
+                }
+            }
             let (g, tau) = (&snap.grad[a], &snap.tau[a]);
             let rho = s.rho[a];
             let smp = Sample {
@@ -403,6 +463,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
                 map.add(&smp);
             }
         }
+        near.add(frame, *t >= t_last - eps);
     }
     // Bulk velocity and the force balance.
     let ff_path = dir.join("FLUME_FORCES");
@@ -433,6 +494,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     let drive = avg(&|r| r.drive);
     let resistance = avg(&|r| r.resistance());
     let drag = avg(&|r| r.drag_bed + r.drag_wall);
+    let bed_drag = avg(&|r| r.drag_bed);
     let wall = avg(&|r| r.drag_wall + r.react_wall);
     let ub: Vec<f64> = win.iter().map(|r| r.px / r.mass).collect();
     let u_mean = ub.iter().sum::<f64>() / ub.len() as f64;
@@ -536,6 +598,11 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         drag_share: drag / resistance,
         wall_share: wall / resistance,
         wall_share_yang_lim: depth / (k * width),
+        bed_drag,
+        bed_drag_frames: near.bed_drag / near.frames.max(1.0),
+        sunk_share: near.share / near.frames.max(1.0),
+        sunk_share_last: near.share_last,
+        sunk_drag_share: near.drag_share / near.frames.max(1.0),
     };
     Ok(FlumeStats {
         rough,
@@ -752,6 +819,19 @@ impl FlumeStats {
         );
         row("momentum change ΔP/(drive·Δt)", pct(s.momentum_change));
         row("drag share of the resistance", pct(s.drag_share));
+        row(
+            "bed drag: FLUME_FORCES / recomputed on the frames (N)",
+            format!("{:.4e} / {:.4e}", s.bed_drag, s.bed_drag_frames),
+        );
+        row(
+            "first layer below 0.8 dx: share (mean / last frame), its share of the bed drag",
+            format!(
+                "{:.1} % / {:.1} %, {:.1} %",
+                100.0 * s.sunk_share,
+                100.0 * s.sunk_share_last,
+                100.0 * s.sunk_drag_share
+            ),
+        );
         row(
             "D3: wall share of the resistance (Yang–Lim H/(kB))",
             format!(

@@ -170,6 +170,21 @@ pub struct Roughness {
 }
 
 impl Roughness {
+    /// The roughness of a run's INDAT block at spacing `dx`; `None` for a smooth bed (C_d or
+    /// D zero). SPHysics: none (sphysics-rs's flume).
+    pub fn of(r: &crate::io::indat::RoughChannel, dx: f64) -> Option<Self> {
+        (r.c_d > 0.0 && r.diameter > 0.0).then(|| Self {
+            diameter: r.diameter,
+            h_d: r.h_d,
+            c_d: r.c_d,
+            k: r.k,
+            // The code is checked when the block is read; an unknown one falls back to the
+            // default rather than panicking here.
+            variant: DragVariant::from_code(r.drag).unwrap_or_default(),
+            cell: if r.sampling == 1 { dx } else { 0.0 },
+        })
+    }
+
     /// Sphere radius R.
     pub fn radius(&self) -> f64 {
         0.5 * self.diameter

@@ -5,7 +5,7 @@ use super::dispatch::{physics, Physics};
 use super::eos::{Eos, IdealGas, Morris, Tait};
 use super::filter::Filter;
 use super::neighbours::{self, Neighbours, Periodic};
-use super::rough::{DragVariant, Roughness, Subregion};
+use super::rough::{Roughness, Subregion};
 use super::State;
 use crate::error::{Error, Location, Result};
 use crate::io::dt::{Dt, DtRow, HEADER};
@@ -444,14 +444,7 @@ impl<const D: usize> Sim<D> {
                     g[1] = r.gravity[1];
                 }
                 g[D - 1] = r.gravity[2];
-                let drag = (r.c_d > 0.0 && r.diameter > 0.0).then(|| Roughness {
-                    diameter: r.diameter,
-                    h_d: r.h_d,
-                    c_d: r.c_d,
-                    k: r.k,
-                    variant: DragVariant::from_code(r.drag).expect("checked when read"),
-                    cell: if r.sampling == 1 { d.dx } else { 0.0 },
-                });
+                let drag = Roughness::of(&r, d.dx);
                 Some(RoughRun {
                     drag,
                     width: r.width,
