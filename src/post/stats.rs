@@ -275,7 +275,20 @@ pub struct Summary {
     pub sunk_drag_share: f64,
 }
 
-/// Per-frame sums of the near-bed diagnostic.
+/// One frame's near-bed sums.
+#[derive(Debug, Default)]
+struct NearBedFrame {
+    /// Fluid particles of the first layer (below 1.5 dx).
+    layer: f64,
+    /// Those of them below 0.8 dx.
+    sunk: f64,
+    /// Bed drag on the fluid (N).
+    drag: f64,
+    /// The part of it on the sunk particles (N).
+    sunk_drag: f64,
+}
+
+/// The near-bed diagnostic summed over the frames.
 #[derive(Debug, Default)]
 struct NearBed {
     frames: f64,
@@ -286,20 +299,22 @@ struct NearBed {
 }
 
 impl NearBed {
+    /// The first layer: fluid below this many dx.
+    const LAYER: f64 = 1.5;
     /// A fluid particle of the first layer counts as sunk below this many dx.
     const SUNK: f64 = 0.8;
 
-    /// Adds one frame's [first layer, sunk, bed drag, sunk's bed drag].
-    fn add(&mut self, f: [f64; 4], last: bool) {
-        let share = f[1] / f[0].max(1.0);
+    /// Adds one frame.
+    fn add(&mut self, f: &NearBedFrame, last: bool) {
+        let share = f.sunk / f.layer.max(1.0);
         self.frames += 1.0;
         self.share += share;
         if last {
             self.share_last = share;
         }
-        self.bed_drag += f[2];
-        if f[2] > 0.0 {
-            self.drag_share += f[3] / f[2];
+        self.bed_drag += f.drag;
+        if f.drag > 0.0 {
+            self.drag_share += f.sunk_drag / f.drag;
         }
     }
 }
@@ -423,23 +438,25 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         let s = &snap.state;
         fluid_particles = s.len() - s.nb;
         let in_map = *t >= t_last - o.map_window - eps;
-        let mut frame = [0.0; 4];
+        let mut frame = NearBedFrame::default();
         for a in s.nb..s.len() {
             let (x, v) = (s.x[a], s.v[a]);
             // The first layer and the part of it that has sunk towards the bed, with their
             // bed drag recomputed from the frame.
             let sunk = x[2] < NearBed::SUNK * d.dx;
-            if x[2] < 1.5 * d.dx {
-                frame[0] += 1.0;
-                frame[1] += f64::from(u8::from(sunk));
+            if x[2] < NearBed::LAYER * d.dx {
+                frame.layer += 1.0;
+                if sunk {
+                    frame.sunk += 1.0;
+                }
             }
             if let Some(rg) = &roughness {
                 let (acc, region) = rg.acceleration(x[0], x[1], x[2], [v[0], v[1], v[2]], width);
                 if region == Subregion::Bed {
                     let fx = -s.m[a] * acc[0];
-                    frame[2] += fx;
+                    frame.drag += fx;
                     if sunk {
-                        frame[3] += fx;
+                        frame.sunk_drag += fx;
                     }
                 }
             }
@@ -463,7 +480,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
                 map.add(&smp);
             }
         }
-        near.add(frame, *t >= t_last - eps);
+        near.add(&frame, *t >= t_last - eps);
     }
     // Bulk velocity and the force balance.
     let ff_path = dir.join("FLUME_FORCES");
