@@ -414,6 +414,10 @@ pub fn bench(case: &Path, steps: u64, threads: Option<usize>, dim: u8) -> Result
     println!("steps: {}", s.steps);
     println!("threads: {}", rayon::current_num_threads());
     println!("neighbours per particle: {:.1}", s.mean_neighbours);
+    println!(
+        "neighbour-list builds: {} in {} force evaluations",
+        s.list_builds, s.evaluations
+    );
     println!("wall s: {:.3}", s.wall_s);
     println!("CPU s: {:.3}", cpu);
     println!("CPU us per particle-step: {:.3}", 1e6 * cpu / ps);
@@ -454,14 +458,16 @@ pub fn run_solver(
     })?;
     let cpu = cpu_seconds() - cpu0;
     eprintln!(
-        "done: {} steps, t = {:.6} s, {} particles, {} lost; wall {:.2} s, CPU {:.2} s, {:.3} µs CPU per particle-step",
+        "done: {} steps, t = {:.6} s, {} particles, {} lost; wall {:.2} s, CPU {:.2} s, {:.3} µs CPU per particle-step; neighbour lists built {} times in {} force evaluations",
         s.steps,
         s.time,
         s.np,
         s.lost,
         s.wall_s,
         cpu,
-        1e6 * cpu / (s.np as f64 * s.steps.max(1) as f64)
+        1e6 * cpu / (s.np as f64 * s.steps.max(1) as f64),
+        s.list_builds,
+        s.evaluations
     );
     eprintln!(
         "outputs (PART_nnnn, DT, ENERGY, RESTART, EPART) are in {}",

@@ -98,6 +98,15 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
     })
     .unwrap();
     assert_eq!(s.lost, 0);
+    // Particles cross the periodic plane at almost every step; the lists are rebuilt only
+    // when a particle has moved half the skin (about every 60 steps at 0.3 m/s), not at each
+    // wrap.
+    assert!(
+        s.list_builds * 20 < s.evaluations,
+        "{} list builds in {} force evaluations",
+        s.list_builds,
+        s.evaluations
+    );
     let ff = FlumeForces::read(&dir.join("FLUME_FORCES")).unwrap();
     assert!(ff.rows.len() >= 39, "{} rows", ff.rows.len());
     let mass0: f64 = g.particles.m[g.indat.nb as usize..].iter().sum();

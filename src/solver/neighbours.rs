@@ -91,6 +91,21 @@ impl Neighbours {
     }
 }
 
+/// Whether some particle has moved farther than `limit` from where it was at the last list
+/// build (`x0`). The displacement is the minimum image: a particle that crossed a periodic
+/// plane has moved its short way, not the box length (counting the wrap as a move rebuilt
+/// the lists at nearly every step of a developed periodic channel, 40 % of its cost).
+pub fn moved_beyond<const D: usize>(
+    x: &[SVector<f64, D>],
+    x0: &[SVector<f64, D>],
+    per: &Periodic<D>,
+    limit: f64,
+) -> bool {
+    x.par_iter()
+        .zip(x0)
+        .any(|(x, x0)| per.delta(x, x0).norm_squared() > limit * limit)
+}
+
 /// Builds the lists of every particle with `active[a]`, holding the active particles b ≠ a
 /// with 1e-18 < r² < `radius`², except pairs of two boundary particles (indices below `nb`).
 /// With `radius` = 2h + skin the lists stay valid (a superset of the pairs within 2h) until
@@ -260,4 +275,33 @@ pub fn build<const D: usize>(
         list.extend_from_slice(&l);
     }
     Neighbours { start, list }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_periodic_wrap_is_not_a_move_but_a_real_move_is() {
+        let per = Periodic::<3> {
+            length: [0.132, 0.0, 0.0],
+            min: [0.0, 0.0, 0.0],
+        };
+        let x0 = vec![SVector::<f64, 3>::new(0.1319, 0.2, 0.01); 2];
+        // The first particle crossed x = L and was wrapped to the start: it moved 0.2 mm.
+        let mut x = x0.clone();
+        x[0][0] = 0.0001;
+        assert!(!moved_beyond(&x, &x0, &per, 0.001));
+        // Without the period the same pair of positions is a 13 cm move.
+        let open = Periodic::<3> {
+            length: [0.0; 3],
+            min: [0.0; 3],
+        };
+        assert!(moved_beyond(&x, &x0, &open, 0.001));
+        // A real move beyond the limit along a periodic axis still counts.
+        x[0][0] = 0.1319 - 0.0011;
+        assert!(moved_beyond(&x, &x0, &per, 0.001));
+        x[0][0] = 0.1319 - 0.0009;
+        assert!(!moved_beyond(&x, &x0, &per, 0.001));
+    }
 }

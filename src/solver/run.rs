@@ -16,7 +16,6 @@ use crate::io::part::Particles;
 use crate::io::restart::Restart;
 use crate::io::Dim;
 use nalgebra::{SMatrix, SVector};
-use rayon::prelude::*;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -110,6 +109,10 @@ pub struct RunSummary {
     pub mean_neighbours: f64,
     /// Pair interactions evaluated (gather form counts each pair from both sides).
     pub interactions: u64,
+    /// Force evaluations (two per predictor-corrector or symplectic step).
+    pub evaluations: u64,
+    /// Neighbour-list builds: lists are reused until some particle has moved half the skin.
+    pub list_builds: u64,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -184,6 +187,8 @@ struct Sim<const D: usize> {
     xtrash: f64,
     lost: usize,
     interactions: u64,
+    /// Neighbour-list builds so far.
+    list_builds: u64,
     evaluations: u64,
     file: PathBuf,
     /// The rough-channel model's per-particle parts (None for legacy cases).
@@ -493,6 +498,7 @@ impl<const D: usize> Sim<D> {
             xtrash: 2.0 * (xmax_all + 0.1 * h),
             lost: 0,
             interactions: 0,
+            list_builds: 0,
             evaluations: 0,
             s,
             d,
@@ -577,13 +583,9 @@ impl<const D: usize> Sim<D> {
         let skin = SKIN * self.h;
         let stale = active != self.nl_active
             || self.nl_x0.len() != self.s.len()
-            || self
-                .s
-                .x
-                .par_iter()
-                .zip(&self.nl_x0)
-                .any(|(x, x0)| (x - x0).norm_squared() > 0.25 * skin * skin);
+            || neighbours::moved_beyond(&self.s.x, &self.nl_x0, &self.per, 0.5 * skin);
         if stale {
+            self.list_builds += 1;
             self.nl = neighbours::build(&self.s.x, &active, 2.0 * self.h + skin, &self.per, nb);
             self.nl_x0 = self.s.x.clone();
             self.nl_active = active;
@@ -1387,5 +1389,7 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
         wall_s: start.elapsed().as_secs_f64(),
         mean_neighbours: sim.interactions as f64 / (sim.evaluations.max(1) as f64 * np as f64),
         interactions: sim.interactions,
+        evaluations: sim.evaluations,
+        list_builds: sim.list_builds,
     })
 }
