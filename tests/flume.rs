@@ -90,6 +90,41 @@ fn generator_lays_a_periodic_channel_with_the_power_law_and_hydrostatic_density(
 }
 
 #[test]
+fn nearest_neighbour_spacing_is_dx_on_the_lattice_and_sees_a_pair() {
+    // The pairing diagnostic of `stats`: on the generated lattice every fluid particle's
+    // nearest fluid neighbour is dx away; push one particle 0.4 dx towards its streamwise
+    // neighbour and the two of them, only, are 0.6 dx apart.
+    let (g, dir) = common::generate_into(Path::new(CASE), Dim::Three, "flume_nearest");
+    let d = Indat::read(&dir.join("INDAT")).unwrap();
+    let dx = d.dx;
+    let nb = d.nb as usize;
+    let snap = sphysics::solver::run::stress_snapshot::<3>(&d, &dir, &g.particles).unwrap();
+    assert!(snap.nearest[..nb].iter().all(|r| r.is_infinite()));
+    for (a, r) in snap.nearest.iter().enumerate().skip(nb) {
+        assert!((r - dx).abs() < 1e-9 * dx, "particle {a}: {r} vs dx {dx}");
+    }
+    let mut p = g.particles.clone();
+    // A particle off the periodic planes and its neighbour one dx downstream.
+    let a = (nb..p.len())
+        .find(|&a| p.x[a] > 3.0 * dx && p.x[a] < 0.1 && p.z[a] > 2.0 * dx)
+        .unwrap();
+    let b = (nb..p.len())
+        .find(|&b| {
+            (p.x[b] - p.x[a] - dx).abs() < 1e-9
+                && (p.y[b] - p.y[a]).abs() < 1e-9
+                && (p.z[b] - p.z[a]).abs() < 1e-9
+        })
+        .unwrap();
+    p.x[a] += 0.4 * dx;
+    let snap = sphysics::solver::run::stress_snapshot::<3>(&d, &dir, &p).unwrap();
+    for (c, r) in snap.nearest.iter().enumerate().skip(nb) {
+        let want = if c == a || c == b { 0.6 * dx } else { dx };
+        assert!((r - want).abs() < 1e-6 * dx, "particle {c}: {r} vs {want}");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
 fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
     let (g, dir) = common::generate_into(Path::new(CASE_WIDE), Dim::Three, "flume_run");
     let s = run(&RunOptions {

@@ -273,6 +273,44 @@ pub struct Summary {
     pub sunk_share_last: f64,
     /// The sunk particles' share of the recomputed bed drag, averaged over the frames.
     pub sunk_drag_share: f64,
+    /// Share of the fluid whose nearest fluid neighbour is closer than 0.8 dx, averaged over
+    /// the frames: particle pairing (0 on the initial lattice).
+    pub paired_share: f64,
+    /// The same at the last frame.
+    pub paired_share_last: f64,
+    /// Median nearest-fluid-neighbour distance over dx, averaged over the frames (1 on the
+    /// initial lattice).
+    pub nearest_median_over_dx: f64,
+}
+
+/// Particle spacing summed over the frames: the pairing diagnostic.
+#[derive(Debug, Default)]
+struct Spacing {
+    frames: f64,
+    paired: f64,
+    paired_last: f64,
+    median: f64,
+}
+
+impl Spacing {
+    /// A fluid particle counts as paired when its nearest fluid neighbour is closer than
+    /// this many dx.
+    const PAIRED: f64 = 0.8;
+
+    /// Adds one frame: the nearest-fluid-neighbour distances of its fluid particles.
+    fn add(&mut self, nearest: &[f64], dx: f64, last: bool) {
+        let n = nearest.len().max(1) as f64;
+        let paired = nearest.iter().filter(|&&r| r < Self::PAIRED * dx).count() as f64 / n;
+        let mut finite: Vec<f64> = nearest.iter().copied().filter(|r| r.is_finite()).collect();
+        finite.sort_by(f64::total_cmp);
+        let median = finite.get(finite.len() / 2).map_or(f64::NAN, |r| r / dx);
+        self.frames += 1.0;
+        self.paired += paired;
+        self.median += median;
+        if last {
+            self.paired_last = paired;
+        }
+    }
 }
 
 /// One frame's near-bed sums.
@@ -432,11 +470,13 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     let mut fluid_particles = 0;
     let roughness = Roughness::of(&rough, d.dx);
     let mut near = NearBed::default();
+    let mut pairing = Spacing::default();
     for (t, f) in &chosen {
         let parts = Particles::read(&f.path, Some(Dim::Three))?;
         let snap = crate::solver::run::stress_snapshot::<3>(&d, dir, &parts)?;
         let s = &snap.state;
         fluid_particles = s.len() - s.nb;
+        pairing.add(&snap.nearest[s.nb..], d.dx, *t >= t_last - eps);
         let in_map = *t >= t_last - o.map_window - eps;
         let mut frame = NearBedFrame::default();
         for a in s.nb..s.len() {
@@ -620,6 +660,9 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         sunk_share: near.share / near.frames.max(1.0),
         sunk_share_last: near.share_last,
         sunk_drag_share: near.drag_share / near.frames.max(1.0),
+        paired_share: pairing.paired / pairing.frames.max(1.0),
+        paired_share_last: pairing.paired_last,
+        nearest_median_over_dx: pairing.median / pairing.frames.max(1.0),
     };
     Ok(FlumeStats {
         rough,
@@ -850,6 +893,15 @@ impl FlumeStats {
             ),
         );
         row(
+            "pairing: fluid with its nearest fluid neighbour below 0.8 dx (mean / last frame), median nearest distance",
+            format!(
+                "{:.1} % / {:.1} %, {:.3} dx",
+                100.0 * s.paired_share,
+                100.0 * s.paired_share_last,
+                s.nearest_median_over_dx
+            ),
+        );
+        row(
             "D3: wall share of the resistance (Yang–Lim H/(kB))",
             format!(
                 "{:.1} % ({:.1} %)",
@@ -1024,6 +1076,19 @@ mod tests {
             visc_xz: 0.5,
             visc_xy: 0.0,
         }
+    }
+
+    #[test]
+    fn pairing_share_and_median_spacing() {
+        let dx = 0.01;
+        let mut p = Spacing::default();
+        // One pair (0.5 dx), one close but not paired (0.9 dx), one on the lattice, one alone.
+        p.add(&[0.5 * dx, 0.9 * dx, dx, f64::INFINITY], dx, false);
+        p.add(&[dx; 4], dx, true);
+        assert!((p.paired / p.frames - 0.125).abs() < 1e-12);
+        assert_eq!(p.paired_last, 0.0);
+        // Medians 0.9 (the finite three) and 1.0.
+        assert!((p.median / p.frames - 0.95).abs() < 1e-12);
     }
 
     #[test]

@@ -16,6 +16,7 @@ use crate::io::part::Particles;
 use crate::io::restart::Restart;
 use crate::io::Dim;
 use nalgebra::{SMatrix, SVector};
+use rayon::prelude::*;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -1168,6 +1169,10 @@ pub struct StressSnapshot<const D: usize> {
     pub grad: Vec<SMatrix<f64, D, D>>,
     /// τ/ρ per particle (zeros for boundary particles and without SPS).
     pub tau: Vec<SMatrix<f64, D, D>>,
+    /// Distance from each fluid particle to its nearest fluid neighbour within 2h (infinite
+    /// for boundary particles and for fluid with no fluid neighbour): on the initial lattice
+    /// it is dx; much less means the particles have paired.
+    pub nearest: Vec<f64>,
 }
 
 /// Evaluates the velocity gradients and the SPS stress of the case in `dir` (its INDAT `d`)
@@ -1183,10 +1188,25 @@ pub fn stress_snapshot<const D: usize>(
     let active = vec![true; sim.s.len()];
     let nl = neighbours::build(&sim.s.x, &active, 2.0 * sim.h, &sim.per, sim.s.nb);
     let (grad, tau) = sim.phys.stress_field(&sim.s, &nl, &sim.per);
+    let support2 = 4.0 * sim.h * sim.h;
+    let (s, per) = (&sim.s, &sim.per);
+    let nearest = (0..s.len())
+        .into_par_iter()
+        .map(|a| {
+            let mut r2min = f64::INFINITY;
+            if a >= s.nb {
+                nl.each_within(a, &s.x, per, support2, s.nb, |_, _, r2| {
+                    r2min = r2min.min(r2);
+                });
+            }
+            r2min.sqrt()
+        })
+        .collect();
     Ok(StressSnapshot {
         state: sim.s,
         grad,
         tau,
+        nearest,
     })
 }
 
