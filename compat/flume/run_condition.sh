@@ -6,8 +6,7 @@
 #
 # N = 1..4. Results: RUNS_DIR/flumeN_RES/stats/summary.md (and the CSV/SVG beside it), and
 # RUNS_DIR/flumeN_RES_stockSPS/stats for the stock-SPS run. At the coarse dx a run takes about
-# 3.5-4 h on 2 cores (1.5 h at the fresh-start speed; a step of the developed flow costs
-# 2.5x one of the initial lattice); at the paper's dx about 100-300 h (see REPORT.md).
+# 1.3-1.6 h on 2 cores; at the paper's dx about 100-300 h (see REPORT.md).
 set -euo pipefail
 n=${1:?condition 1-4}
 res=${2:-coarse}
