@@ -27,7 +27,8 @@ pub struct DtRow {
 /// The DT file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Dt {
-    /// Header lines as found (one, or several after restarts that append).
+    /// Header lines as found (one, or several after restarts that append; empty when the
+    /// file was created by a restart in mode 1 or 3, which appends without a header).
     pub header: String,
     /// Rows in file order.
     pub rows: Vec<DtRow>,
@@ -46,18 +47,27 @@ impl Default for Dt {
 }
 
 impl Dt {
-    /// Parses DT text: the header, then rows of four reals.
+    /// Parses DT text: the header, then rows of four reals. A file that starts with a row
+    /// has no header: SPHysics' restart modes 1 and 3 open DT to append, so a restart in a
+    /// folder without the earlier DT writes one like that.
     pub fn parse(file: &Path, text: &str) -> Result<Self> {
         let mut lines = text.split('\n').enumerate().peekable();
         let mut out = Dt {
             header: String::new(),
             ..Default::default()
         };
-        match lines.next() {
-            Some((_, h)) if h.trim_end_matches('\r').trim() == HEADER.trim() => {
+        let first: Option<&str> = lines.peek().map(|&(_, h)| h);
+        let headerless = first.is_some_and(|h| {
+            let f = split_fields(h.trim_end_matches('\r'));
+            f.len() == 4 && f.iter().all(|(_, t)| parse_f32(t).is_some())
+        });
+        match first {
+            _ if headerless => {}
+            Some(h) if h.trim_end_matches('\r').trim() == HEADER.trim() => {
                 out.header = h.trim_end_matches('\r').to_string();
+                lines.next();
             }
-            Some((_, h)) if !h.trim().is_empty() => {
+            Some(h) if !h.trim().is_empty() => {
                 return Err(Error::parse(
                     Location::new(file, 1),
                     "DT header",
@@ -139,7 +149,11 @@ impl Dt {
 
     /// The file text.
     pub fn to_text(&self) -> String {
-        let mut s = format!("{}\n", self.header);
+        let mut s = if self.header.is_empty() {
+            String::new()
+        } else {
+            format!("{}\n", self.header)
+        };
         for r in &self.rows {
             s.push_str(&Self::row_text(r, self.dialect));
         }
@@ -149,5 +163,26 @@ impl Dt {
     /// Writes the file.
     pub fn write(&self, path: &Path) -> Result<()> {
         std::fs::write(path, self.to_text()).map_err(|e| Error::io(path, e))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_dt_created_by_an_appending_restart_has_no_header_and_still_reads() {
+        let row = "   3.77201152       2.31172573E-02   3.92431015E-04   7.84861986E-05\n";
+        let text = format!("{row}{row}");
+        let dt = Dt::parse(Path::new("DT"), &text).unwrap();
+        assert_eq!(dt.header, "");
+        assert_eq!(dt.rows.len(), 2);
+        assert_eq!(dt.rows[0].time, 3.772_011_5);
+        assert_eq!(dt.to_text(), text, "round trip without inventing a header");
+        // A first line that is neither the header nor a row is still an error.
+        let bad = format!(" time dt1 dt2\n{row}");
+        assert!(Dt::parse(Path::new("DT"), &bad).is_err());
+        let three = "   3.77201152       2.31172573E-02   3.92431015E-04\n";
+        assert!(Dt::parse(Path::new("DT"), three).is_err());
     }
 }
