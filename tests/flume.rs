@@ -176,7 +176,7 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
     // D1 proper (ROUGH_CHANNEL_MODEL.md §8): once the flow is steady the drive Σ m g_x is
     // carried by the drag and the reactions of the bed and the walls. The flow starts from the
     // power law, whose near-bed speed gives 1.8 × the drive in resistance; by 0.9 s that has
-    // relaxed and Ū holds still. Over 1–2 s: D1 = +2.9%, Ū drifts by −0.34%.
+    // relaxed and Ū holds still. Over 1–2 s: D1 = +1.9%, Ū drifts by −0.23% (Wendland; the cubic spline: +2.8%, −0.33%).
     let window: Vec<_> = ff
         .rows
         .iter()
