@@ -578,6 +578,17 @@ impl<'o> Parser<'o> {
         self.rd.loc(it.line, Some(it.column))
     }
 
+    /// The error for answer `it`: `field` names the question, then what was expected and found.
+    fn reject(
+        &self,
+        it: &Item,
+        field: impl Into<String>,
+        expected: impl Into<String>,
+        found: impl Into<String>,
+    ) -> Error {
+        Error::parse(self.loc(it), field, expected, found)
+    }
+
     /// The line of the last answer to question `id` (0 if none).
     fn line_of(&self, id: &str) -> usize {
         self.transcript
@@ -836,8 +847,8 @@ impl<'o> Parser<'o> {
         let a = self.ask("mixing", &[("variant", Kind::Int), ("kappa", Kind::Real)])?;
         let variant = a.int(0);
         if !MIXINGS.contains(&variant) {
-            return Err(Error::parse(
-                self.loc(&a.items[0]),
+            return Err(self.reject(
+                &a.items[0],
                 format!("{Q_MIXING} [variant]"),
                 list_codes(MIXINGS),
                 variant.to_string(),
@@ -845,8 +856,8 @@ impl<'o> Parser<'o> {
         }
         let kappa = a.real(1);
         if !(0.0..1.0).contains(&kappa) {
-            return Err(Error::parse(
-                self.loc(&a.items[1]),
+            return Err(self.reject(
+                &a.items[1],
                 format!("{Q_MIXING} [kappa]"),
                 "0 ≤ kappa < 1 (0 means 0.40)",
                 kappa.to_string(),
@@ -890,8 +901,8 @@ impl<'o> Parser<'o> {
         positive(self, &a.items[0], Q_FLUME_DX.to_string(), dx)?;
         let cells = (l[0] / dx) * (l[1] / dx + 4.0) * (l[2] / dx + 4.0);
         if cells > crate::gen::MAX_PARTICLES {
-            return Err(Error::parse(
-                self.loc(&a.items[0]),
+            return Err(self.reject(
+                &a.items[0],
                 Q_FLUME_DX,
                 format!(
                     "a spacing giving fewer than {:e} particles",
@@ -902,8 +913,8 @@ impl<'o> Parser<'o> {
         }
         for (k, n) in ["L", "B", "H"].iter().enumerate() {
             if l[k] < 3.0 * dx {
-                return Err(Error::parse(
-                    self.loc(&a.items[0]),
+                return Err(self.reject(
+                    &a.items[0],
                     Q_FLUME_DX,
                     format!("at most {n}/3 = {} (three particles across)", l[k] / 3.0),
                     dx.to_string(),
@@ -913,18 +924,13 @@ impl<'o> Parser<'o> {
         let a = self.ask("flume.slope", &[("S0", Kind::Real)])?;
         let slope = a.real(0);
         if slope.is_nan() || slope.abs() >= 1.0 {
-            return Err(Error::parse(
-                self.loc(&a.items[0]),
-                Q_FLUME_SLOPE,
-                "|S0| < 1",
-                slope.to_string(),
-            ));
+            return Err(self.reject(&a.items[0], Q_FLUME_SLOPE, "|S0| < 1", slope.to_string()));
         }
         let a = self.ask("flume.velocity", &[("U", Kind::Real), ("m", Kind::Real)])?;
         let (u_bulk, m) = (a.real(0), a.real(1));
         if !u_bulk.is_finite() {
-            return Err(Error::parse(
-                self.loc(&a.items[0]),
+            return Err(self.reject(
+                &a.items[0],
                 format!("{Q_FLUME_VELOCITY} [U]"),
                 "a finite velocity",
                 u_bulk.to_string(),
@@ -943,8 +949,8 @@ impl<'o> Parser<'o> {
                 diameter,
             )?;
             if !(h_d > 0.0 && h_d < diameter && h_d < l[2]) {
-                return Err(Error::parse(
-                    self.loc(&a.items[1]),
+                return Err(self.reject(
+                    &a.items[1],
                     format!("{Q_FLUME_ROUGHNESS} [h_d]"),
                     format!("0 < h_d < D = {diameter} and h_d < H = {}", l[2]),
                     h_d.to_string(),
@@ -961,8 +967,8 @@ impl<'o> Parser<'o> {
             )?;
             let sampling = a.int(3);
             if sampling != 0 && sampling != 1 {
-                return Err(Error::parse(
-                    self.loc(&a.items[3]),
+                return Err(self.reject(
+                    &a.items[3],
                     format!("{Q_FLUME_DRAG} [sampling]"),
                     "0 or 1",
                     sampling.to_string(),
@@ -970,8 +976,8 @@ impl<'o> Parser<'o> {
             }
             let c_d = a.real(0);
             if !(c_d >= 0.0 && c_d.is_finite()) {
-                return Err(Error::parse(
-                    self.loc(&a.items[0]),
+                return Err(self.reject(
+                    &a.items[0],
                     format!("{Q_FLUME_DRAG} [Cd]"),
                     "Cd ≥ 0",
                     c_d.to_string(),
@@ -979,8 +985,8 @@ impl<'o> Parser<'o> {
             }
             let variant = a.int(2);
             if !DRAGS.contains(&variant) {
-                return Err(Error::parse(
-                    self.loc(&a.items[2]),
+                return Err(self.reject(
+                    &a.items[2],
                     format!("{Q_FLUME_DRAG} [variant]"),
                     list_codes(DRAGS),
                     variant.to_string(),
@@ -1091,8 +1097,8 @@ impl<'o> Parser<'o> {
         for (k, axis) in ["X", "Y", "Z"].iter().enumerate() {
             let v = a.int(k);
             if v != 0 && v != 1 {
-                return Err(Error::parse(
-                    self.loc(&a.items[k]),
+                return Err(self.reject(
+                    &a.items[k],
                     format!("{Q_PERIODIC} [{axis}]"),
                     "0 or 1",
                     v.to_string(),
@@ -1544,8 +1550,8 @@ impl<'o> Parser<'o> {
         if !self.three() {
             if let Some(k) = [0, 2].into_iter().find(|&k| periodic[k] == 1) {
                 let axis = ["X", "Y", "Z"][k];
-                return Err(Error::parse(
-                    self.loc(&items[k]),
+                return Err(self.reject(
+                    &items[k],
                     format!("{Q_PERIODIC} [{axis}]"),
                     format!(
                         "0 with the beach geometry (line {}) (SPHysicsgen stops: a beach cannot \

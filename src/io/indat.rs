@@ -294,6 +294,11 @@ impl RoughChannel {
             .collect()
     }
 
+    /// The mixing-length distribution `mixing` selects, `None` for 0 (no mixing length).
+    pub fn mixing_variant(&self) -> Option<crate::solver::rough::MixingVariant> {
+        crate::solver::rough::MixingVariant::from_code(self.mixing)
+    }
+
     /// τ_b = ρ0 g (H − h_d) S0, the bed-shear scale (Pa).
     pub fn tau_b(&self, rho0: f64) -> f64 {
         rho0 * self.g() * (self.depth - self.h_d) * self.slope

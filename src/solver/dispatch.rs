@@ -7,7 +7,7 @@ use super::filter;
 use super::forces::{self, PassConsts};
 use super::kernel::{CubicSpline, Gaussian, Kernel, Quadratic, Wendland};
 use super::neighbours::{Neighbours, Periodic};
-use super::rough::{MixingLength, MixingVariant};
+use super::rough::MixingLength;
 use super::viscosity::{Artificial, Laminar, LaminarMixingSps, LaminarSps, Viscosity};
 use super::State;
 use crate::error::{Error, Location, Result};
@@ -152,16 +152,15 @@ fn with_visc<K: Kernel, C: Correction<D>, const D: usize>(
             [names[0], names[1], "laminar + SPS"],
         ),
         4 => {
-            let r = d
+            let (r, variant) = d
                 .rough_channel(file)?
-                .filter(|r| r.mixing > 0)
+                .and_then(|r| r.mixing_variant().map(|v| (r, v)))
                 .ok_or_else(|| Error::Inconsistent {
                     location: Location::new(file, 4),
                     message: "i_viscos = 4 (mixing-length SPS) needs the rough-channel block \
                               with a mixing-length distribution after the last record"
                         .into(),
                 })?;
-            let variant = MixingVariant::from_code(r.mixing).expect("checked when read");
             let spacing2 = d.dx * d.dx + d.dy * d.dy + d.dz * d.dz;
             mk::<K, C, _, D>(
                 k,

@@ -69,6 +69,37 @@ impl<const D: usize> State<D> {
         self.x.is_empty()
     }
 
+    /// A state with the given particles (boundary first: `nb` of them, the first `nbf` fixed),
+    /// volumes m/ρ, and every other attribute zero; the one place that lists the fields.
+    pub fn new(
+        nb: usize,
+        nbf: usize,
+        x: Vec<SVector<f64, D>>,
+        v: Vec<SVector<f64, D>>,
+        rho: Vec<f64>,
+        m: Vec<f64>,
+    ) -> Self {
+        let n = x.len();
+        State {
+            nb,
+            nbf,
+            vol: m.iter().zip(&rho).map(|(m, r)| m / r).collect(),
+            p: vec![0.0; n],
+            c: vec![0.0; n],
+            te: vec![0.0; n],
+            iflag: vec![1; n],
+            acc: vec![SVector::zeros(); n],
+            rdot: vec![0.0; n],
+            tedot: vec![0.0; n],
+            xcor: vec![SVector::zeros(); n],
+            tau: vec![SMatrix::zeros(); n],
+            x,
+            v,
+            rho,
+            m,
+        }
+    }
+
     /// Gravity as a vector (0, …, −g).
     pub fn gravity(g: f64) -> SVector<f64, D> {
         let mut v = SVector::zeros();

@@ -389,31 +389,17 @@ impl<const D: usize> Sim<D> {
         }
         let phys = physics::<D>(&d, &file)?;
         let n = np;
-        let mut s = State::<D> {
+        let mut s = State::<D>::new(
             nb,
-            nbf: d.nbf as usize,
-            x: (0..n).map(|i| vec_of::<D>(parts, i, "x")).collect(),
-            v: (0..n).map(|i| vec_of::<D>(parts, i, "v")).collect(),
-            rho: parts.rho.clone(),
-            p: vec![0.0; n],
-            c: vec![0.0; n],
-            m: parts.m.clone(),
-            vol: (0..n).map(|i| parts.m[i] / parts.rho[i]).collect(),
-            te: vec![
-                if fixes.ideal_gas_te0 {
-                    f64::from(d.te0)
-                } else {
-                    0.0
-                };
-                n
-            ],
-            iflag: vec![1; n],
-            acc: vec![SVector::zeros(); n],
-            rdot: vec![0.0; n],
-            tedot: vec![0.0; n],
-            xcor: vec![SVector::zeros(); n],
-            tau: vec![SMatrix::zeros(); n],
-        };
+            d.nbf as usize,
+            (0..n).map(|i| vec_of::<D>(parts, i, "x")).collect(),
+            (0..n).map(|i| vec_of::<D>(parts, i, "v")).collect(),
+            parts.rho.clone(),
+            parts.m.clone(),
+        );
+        if fixes.ideal_gas_te0 {
+            s.te.fill(f64::from(d.te0));
+        }
         eos.apply(&mut s, 0..n);
         // Container limits from the boundary particles (§2.6).
         let mut xmin_c = [f64::INFINITY; D];

@@ -109,24 +109,8 @@ pub fn fluid_state<const D: usize>(
     p: Vec<f64>,
     c: f64,
 ) -> sphysics::solver::State<D> {
-    use nalgebra::{SMatrix, SVector};
-    let np = x.len();
-    sphysics::solver::State {
-        nb: 0,
-        nbf: 0,
-        vol: (0..np).map(|a| m[a] / rho[a]).collect(),
-        c: vec![c; np],
-        te: vec![0.0; np],
-        iflag: vec![1; np],
-        acc: vec![SVector::zeros(); np],
-        rdot: vec![0.0; np],
-        tedot: vec![0.0; np],
-        xcor: vec![SVector::zeros(); np],
-        tau: vec![SMatrix::zeros(); np],
-        x,
-        v,
-        rho,
-        p,
-        m,
-    }
+    let mut s = sphysics::solver::State::new(0, 0, x, v, rho, m);
+    s.p = p;
+    s.c.fill(c);
+    s
 }
