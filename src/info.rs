@@ -519,7 +519,8 @@ pub fn render(s: &Summary) -> String {
             let _ = writeln!(
                 o,
                 "rough channel: g = ({}, {}, {})  S0 = {}  H = {}  B = {}  mixing = {}  \
-                 kappa = {}  D = {}  h_d = {}  Cd = {}  k = {}  drag variant = {}  sampling = {}",
+                 kappa = {}  D = {}  h_d = {}  Cd = {}  k = {}  drag variant = {}  sampling = {}  \
+                 wall density = {}",
                 r.gravity[0],
                 r.gravity[1],
                 r.gravity[2],
@@ -533,7 +534,12 @@ pub fn render(s: &Summary) -> String {
                 r.c_d,
                 r.k,
                 r.drag,
-                r.sampling
+                r.sampling,
+                if r.wall_density == 1 {
+                    "summation"
+                } else {
+                    "continuity"
+                }
             );
         }
     }

@@ -13,6 +13,7 @@ use sphysics::io::indat::{Indat, RoughChannel};
 use sphysics::io::part::Particles;
 use sphysics::io::Dim;
 use sphysics::post::stats::{compute, StatsOptions};
+use sphysics::solver::kernel::{CubicSpline, Kernel};
 use sphysics::solver::run::{run, RunOptions};
 use std::path::Path;
 
@@ -56,6 +57,18 @@ fn legacy_indat_has_no_block_and_a_broken_block_is_located() {
     assert!((r.gravity[0].hypot(r.gravity[2]) - 9.81f32 as f64).abs() < 1e-6);
     assert!((r.k - (1.0 + (1.0 - 2.0 * 0.044 / r.width).sqrt())).abs() < 1e-12);
     assert_eq!((r.h_d, r.c_d, r.sampling), (0.008, 0.45, 1));
+    // A block written before `wall_density` existed (one record fewer) still reads, as the
+    // SPHysics continuity; a 20th record of 1 is the summation (Boundary Conditions answer 3).
+    assert_eq!(r.wall_density, 0);
+    let old = lines[..lines.len() - 1].join("\n") + "\n";
+    let o = Indat::parse(Path::new("INDAT"), &old).unwrap();
+    assert_eq!(o.rough_channel(Path::new("INDAT")).unwrap(), Some(r));
+    let mut l2: Vec<String> = text.lines().map(str::to_string).collect();
+    let last = l2.len() - 1;
+    l2[last] = l2[last].replacen("0.0000000000000000", "1.0000000000000000", 1);
+    let n = Indat::parse(Path::new("INDAT"), &(l2.join("\n") + "\n")).unwrap();
+    let rn = n.rough_channel(Path::new("INDAT")).unwrap().unwrap();
+    assert_eq!(rn.wall_density, 1);
     let _ = std::fs::remove_dir_all(dir);
 }
 
@@ -300,4 +313,104 @@ fn every_shipped_flume_case_parses_and_the_coarse_ones_generate_their_documented
         n += 1;
     }
     assert_eq!(n, 12);
+}
+
+/// `CASE` with the Boundary Conditions answer replaced and a run of `tmax` seconds writing
+/// PART frames every `out` seconds from the start.
+fn narrow_variant(bc: i32, tmax: f64, out: f64, tag: &str) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(CASE).unwrap();
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    assert!(lines[13].contains("Boundary Conditions"));
+    lines[13] = format!("{bc}                    Boundary Conditions");
+    assert!(lines[24].contains("tmax and out"));
+    lines[24] = format!("{tmax},{out}             Input the tmax and out");
+    lines[25] = "0.0                  initial time of outputting general data".into();
+    let p = std::env::temp_dir().join(format!("sphysics_{tag}_{}.txt", std::process::id()));
+    std::fs::write(&p, lines.join("\n") + "\n").unwrap();
+    p
+}
+
+#[test]
+fn boundary_answer_3_makes_the_bed_density_a_function_of_the_fluid_positions() {
+    // The channel with its boundary densities at ρ0 and the fluid given a vertical velocity
+    // of ±0.05 m/s alternating column by column, run about 150 steps with Boundary Conditions 2
+    // (SPHysics: continuity, clamped at ρ0 at every stage) and 3 (the continuity equation's
+    // exact integral). At the frame after about 140 steps each boundary particle's density is
+    // compared with G = max(ρ(t0) + Σ_f m W(t) − Σ_f m W(t0), ρ0), summed here by brute force.
+    // Answer 3 is G to the frame's digits (frames are written with the boundary densities of
+    // their own positions); the clamped continuity integral drifts off it (every fall below
+    // ρ0 is cut, and the fluid moves with its XSPH velocity while the continuity sum uses the
+    // SPH velocity).
+    let mut misfit = Vec::new();
+    for bc in [2, 3] {
+        let case = narrow_variant(bc, 0.016, 0.005, &format!("flume_bc{bc}"));
+        let (mut g, dir) = common::generate_into(&case, Dim::Three, &format!("flume_bc{bc}"));
+        let _ = std::fs::remove_file(&case);
+        let d = g.indat.clone();
+        assert_eq!(d.i_bc, 2, "the answer 3 is written as DBC");
+        let r = d.rough_channel(Path::new("INDAT")).unwrap().unwrap();
+        assert_eq!(r.wall_density, i32::from(bc == 3));
+        let nb = d.nb as usize;
+        let p = &mut g.particles;
+        for a in 0..nb {
+            p.rho[a] = 1000.0;
+            p.p[a] = 0.0;
+        }
+        for a in nb..p.len() {
+            let column = (p.x[a] / d.dx).floor() as i64;
+            p.w[a] = if column % 2 == 0 { 0.05 } else { -0.05 };
+        }
+        g.write(&dir).unwrap();
+        let s = run(&RunOptions {
+            dir: dir.clone(),
+            ..Default::default()
+        })
+        .unwrap();
+        assert!(s.steps >= 140 && s.steps < 200, "{} steps", s.steps);
+        let f = Particles::read(&dir.join("PART_0003"), Some(Dim::Three)).unwrap();
+        let h = f64::from(d.h);
+        // The narrow channel runs the cubic spline (Kernel answer 3).
+        assert_eq!(d.i_kernel, 3);
+        let k = CubicSpline::new(h, 3);
+        // The periodic length: 18 columns (the generator test above).
+        let period = 18.0 * d.dx;
+        let sum = |q: &Particles, a: usize| -> f64 {
+            (nb..q.len())
+                .map(|b| {
+                    let mut dxp = q.x[a] - q.x[b];
+                    dxp -= period * (dxp / period).round();
+                    let r2 = dxp * dxp + (q.y[a] - q.y[b]).powi(2) + (q.z[a] - q.z[b]).powi(2);
+                    if r2 < 4.0 * h * h {
+                        q.m[b] * k.w(r2.sqrt())
+                    } else {
+                        0.0
+                    }
+                })
+                .sum()
+        };
+        let (mut e2, mut n) = (0.0, 0);
+        for a in 0..nb {
+            let s0 = sum(&g.particles, a);
+            if s0 == 0.0 {
+                continue;
+            }
+            let want = (1000.0 + sum(&f, a) - s0).max(1000.0);
+            e2 += (f.rho[a] - want).powi(2);
+            n += 1;
+        }
+        misfit.push((e2 / n as f64).sqrt());
+        let _ = std::fs::remove_dir_all(dir);
+    }
+    println!(
+        "RMS misfit to the positions' density (kg/m³): continuity {:.3}, summation {:.4}",
+        misfit[0], misfit[1]
+    );
+    assert!(
+        misfit[1] < 1e-3,
+        "answer 3 follows the positions: {misfit:?}"
+    );
+    assert!(
+        misfit[0] > 0.2,
+        "the clamped continuity integral drifts off them: {misfit:?}"
+    );
 }

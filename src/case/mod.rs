@@ -55,6 +55,10 @@ pub struct Case {
     pub bc: i32,
     /// Wall viscosity (repulsive BC; 0 otherwise). SPHysics: `visc_wall`.
     pub visc_wall: f64,
+    /// Density of the dynamic boundary particles: 0 continuity (SPHysics), 1 the continuity
+    /// equation's exact integral ([`crate::solver::boundary::WallDensity`]); the answer
+    /// bc = 3 of a 3D rough flume, stored as `bc` = 2 with this 1. No SPHysics equivalent.
+    pub wall_density: i32,
     /// DBC correction cadence (an answer of 0 becomes 1; 0 for repulsive BC). SPHysics:
     /// `ndt_DBCPerform`.
     pub ndt_dbc_perform: i32,

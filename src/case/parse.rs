@@ -178,6 +178,9 @@ const DRAGS: &[i32] = &[0, 1, 2, 3];
 const EOS: &[i32] = &[1, 2, 3];
 /// `iBC`.
 const BCS: &[i32] = &[1, 2];
+/// `iBC` in 3D: 3 (dynamic boundaries whose density is the continuity equation's exact
+/// integral, rough flume only) is ours; the case stores it as 2 with [`Case::wall_density`] = 1.
+const BCS_3D: &[i32] = &[1, 2, 3];
 /// `i_geometry` in SPHysicsgen_2D.
 const GEOMETRIES: &[i32] = &[1, 2, 3];
 /// `i_geometry` in SPHysicsgen_3D (4, the rough flume, is ours).
@@ -755,6 +758,7 @@ impl<'o> Parser<'o> {
             coef_sound: 0.0,
             te0: 0.0,
             bc: 0,
+            wall_density: 0,
             visc_wall: 0.0,
             ndt_dbc_perform: 0,
             lattice: 0,
@@ -780,6 +784,15 @@ impl<'o> Parser<'o> {
         };
         self.header(&mut c)?;
         let geometry = self.geometry_choice(&mut c)?;
+        if c.wall_density == 1 && geometry != 4 {
+            return Err(Error::parse(
+                Location::new(self.rd.file(), self.line_of("bc")),
+                Q_BC,
+                "1 or 2 (3, dynamic boundaries whose density follows the fluid positions, \
+                 needs the rough flume: geometry 4)",
+                format!("3 with geometry {geometry}"),
+            ));
+        }
         c.geometry = match geometry {
             1 => Geometry::Box(self.box_geometry(&c)?),
             2 => Geometry::Beach(self.beach_geometry(&c)?),
@@ -1014,7 +1027,7 @@ impl<'o> Parser<'o> {
             return Err(Error::parse(
                 Location::new(self.rd.file(), self.line_of("bc")),
                 Q_BC,
-                "2 (dynamic boundaries) with the rough flume",
+                "2 or 3 (dynamic boundaries) with the rough flume",
                 c.bc.to_string(),
             ));
         }
@@ -1036,7 +1049,12 @@ impl<'o> Parser<'o> {
 
     /// bc, visc_wall | ndt_DBCPerform.
     fn boundary_conditions(&mut self, c: &mut Case) -> Result<()> {
-        c.bc = self.code("bc", BCS, "boundary condition")?.value;
+        let codes = if self.three() { BCS_3D } else { BCS };
+        c.bc = self.code("bc", codes, "boundary condition")?.value;
+        if c.bc == 3 {
+            c.bc = 2;
+            c.wall_density = 1;
+        }
         if c.bc == 1 {
             c.visc_wall = self.real("visc_wall")?;
             return Ok(());

@@ -796,6 +796,7 @@ pub fn rough_channel(case: &Case) -> Option<RoughChannel> {
                 u_star: f.reference.u_star,
                 k_s: f.reference.k_s,
                 sampling: r.map_or(0, |r| r.sampling),
+                wall_density: case.wall_density,
             })
         }
         _ if mixing > 0 => Some(RoughChannel {

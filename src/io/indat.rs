@@ -247,15 +247,39 @@ pub struct RoughChannel {
     pub k_s: f64,
     /// Drag sampling: 0 a_f at the particle, 1 a_f averaged over the particle's layer.
     pub sampling: i32,
+    /// Density of the dynamic boundary particles: 0 continuity clamped at ρ0 (SPHysics' DBC),
+    /// 1 the continuity equation's exact integral over the fluid neighbours' positions
+    /// ([`crate::solver::boundary::WallDensity`]). Blocks written before it existed (18
+    /// records after the tag) read as 0.
+    pub wall_density: i32,
 }
 
 impl RoughChannel {
     /// Number of records in the block, the tag included.
-    pub const RECORDS: usize = 19;
+    pub const RECORDS: usize = 20;
+    /// Number of records in a block written before `wall_density` existed.
+    pub const RECORDS_V1: usize = 19;
     /// Record names, in file order after the tag.
-    pub const NAMES: [&'static str; 18] = [
-        "gx", "gy", "gz", "slope", "depth", "width", "mixing", "kappa", "diameter", "h_d", "c_d",
-        "k", "drag", "datum", "u_bulk", "u_star", "k_s", "sampling",
+    pub const NAMES: [&'static str; 19] = [
+        "gx",
+        "gy",
+        "gz",
+        "slope",
+        "depth",
+        "width",
+        "mixing",
+        "kappa",
+        "diameter",
+        "h_d",
+        "c_d",
+        "k",
+        "drag",
+        "datum",
+        "u_bulk",
+        "u_star",
+        "k_s",
+        "sampling",
+        "wall_density",
     ];
 
     fn values(&self) -> [f64; Self::RECORDS] {
@@ -280,6 +304,7 @@ impl RoughChannel {
             self.u_star,
             self.k_s,
             f64::from(self.sampling),
+            f64::from(self.wall_density),
         ]
     }
 
@@ -351,11 +376,15 @@ impl Indat {
                 rest[0].text.trim().to_string(),
             ));
         }
-        if rest.len() != RoughChannel::RECORDS {
+        if rest.len() != RoughChannel::RECORDS && rest.len() != RoughChannel::RECORDS_V1 {
             let k = rest.len().min(RoughChannel::RECORDS);
             return Err(bad(
                 k.min(RoughChannel::RECORDS - 1),
-                format!("{} records in the block", RoughChannel::RECORDS),
+                format!(
+                    "{} (or, written before wall_density, {}) records in the block",
+                    RoughChannel::RECORDS,
+                    RoughChannel::RECORDS_V1
+                ),
                 format!("{}", rest.len()),
             ));
         }
@@ -388,6 +417,7 @@ impl Indat {
             u_star: v[16],
             k_s: v[17],
             sampling: int(18, 0..=1)?,
+            wall_density: if v.len() > 19 { int(19, 0..=1)? } else { 0 },
         };
         for (k, x) in v.iter().enumerate() {
             if !x.is_finite() {

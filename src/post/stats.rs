@@ -281,6 +281,14 @@ pub struct Summary {
     /// Median nearest-fluid-neighbour distance over dx, averaged over the frames (1 on the
     /// initial lattice).
     pub nearest_median_over_dx: f64,
+    /// The streamwise force of the fluid on the bed by pair term — pressure, laminar, SPS
+    /// ([`crate::solver::run::boundary_force_split`]) — averaged over the frames (N).
+    pub bed_force_terms: [f64; 3],
+    /// The same on the side walls (N).
+    pub wall_force_terms: [f64; 3],
+    /// Pressure of the top bed layer (z = 0, between the walls): mean and standard deviation
+    /// over its particles, averaged over the frames (Pa). Hydrostatic: ρ0 g H, no spread.
+    pub bed_pressure: [f64; 2],
 }
 
 /// Particle spacing summed over the frames: the pairing diagnostic.
@@ -471,6 +479,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     let roughness = Roughness::of(&rough, d.dx);
     let mut near = NearBed::default();
     let mut pairing = Spacing::default();
+    let (mut bed_terms, mut wall_terms, mut bed_p) = ([0.0; 3], [0.0; 3], [0.0; 2]);
     for (t, f) in &chosen {
         let parts = Particles::read(&f.path, Some(Dim::Three))?;
         let snap = crate::solver::run::stress_snapshot::<3>(&d, dir, &parts)?;
@@ -521,7 +530,33 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
             }
         }
         near.add(&frame, *t >= t_last - eps);
+        // The force on the bed by pair term, and the spread of the top bed layer's pressure.
+        if let Some(sp) = crate::solver::run::boundary_force_split::<3>(&d, dir, &parts)? {
+            for k in 0..3 {
+                bed_terms[k] += sp.bed[k];
+                wall_terms[k] += sp.wall[k];
+            }
+        }
+        let top: Vec<f64> = (0..s.nb)
+            .filter(|&a| {
+                s.x[a][2].abs() < 0.5 * d.dx
+                    && s.x[a][1] > 0.5 * d.dx
+                    && s.x[a][1] < width - 0.5 * d.dx
+            })
+            .map(|a| s.p[a])
+            .collect();
+        if !top.is_empty() {
+            let n = top.len() as f64;
+            let mean = top.iter().sum::<f64>() / n;
+            let var = top.iter().map(|p| (p - mean) * (p - mean)).sum::<f64>() / n;
+            bed_p[0] += mean;
+            bed_p[1] += var.sqrt();
+        }
     }
+    let nf = chosen.len() as f64;
+    let bed_terms = bed_terms.map(|v| v / nf);
+    let wall_terms = wall_terms.map(|v| v / nf);
+    let bed_p = bed_p.map(|v| v / nf);
     // Bulk velocity and the force balance.
     let ff_path = dir.join("FLUME_FORCES");
     let ff = FlumeForces::read(&ff_path)?;
@@ -663,6 +698,9 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         paired_share: pairing.paired / pairing.frames.max(1.0),
         paired_share_last: pairing.paired_last,
         nearest_median_over_dx: pairing.median / pairing.frames.max(1.0),
+        bed_force_terms: bed_terms,
+        wall_force_terms: wall_terms,
+        bed_pressure: bed_p,
     };
     Ok(FlumeStats {
         rough,
@@ -900,6 +938,24 @@ impl FlumeStats {
                 100.0 * s.paired_share_last,
                 s.nearest_median_over_dx
             ),
+        );
+        row(
+            "force on the bed by pair term: pressure / laminar / SPS (N)",
+            format!(
+                "{:.4e} / {:.4e} / {:.4e}",
+                s.bed_force_terms[0], s.bed_force_terms[1], s.bed_force_terms[2]
+            ),
+        );
+        row(
+            "force on the side walls by pair term: pressure / laminar / SPS (N)",
+            format!(
+                "{:.4e} / {:.4e} / {:.4e}",
+                s.wall_force_terms[0], s.wall_force_terms[1], s.wall_force_terms[2]
+            ),
+        );
+        row(
+            "top bed layer pressure: mean ± spread (Pa)",
+            format!("{:.0} ± {:.0}", s.bed_pressure[0], s.bed_pressure[1]),
         );
         row(
             "D3: wall share of the resistance (Yang–Lim H/(kB))",

@@ -2,6 +2,7 @@
 //! the chosen files", done with generics): kernel × kernel correction × viscosity → one
 //! monomorphised force pass behind a [`Physics`] object called once per pass.
 
+use super::boundary;
 use super::correction::{Correction, Kc, Kgc, NoCorrection};
 use super::filter;
 use super::forces::{self, PassConsts};
@@ -25,6 +26,9 @@ pub trait Physics<const D: usize>: Send + Sync {
     fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>);
     /// MLS filter.
     fn mls(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>);
+    /// Σ_f m W over the fluid neighbours of every boundary particle
+    /// ([`crate::solver::boundary::fluid_sums`]).
+    fn wall_sums(&self, s: &State<D>, nl: &Neighbours, per: &Periodic<D>) -> Vec<f64>;
     /// Fluid vorticity, 1 (2D) or 3 (3D) components per particle.
     fn vorticity(&self, s: &State<D>, nl: &Neighbours, per: &Periodic<D>) -> Vec<f64>;
     /// Velocity gradients (∂u_i/∂x_j) and SPS stress τ/ρ of every particle from the current
@@ -67,6 +71,9 @@ impl<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize> Physics<D>
     }
     fn mls(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) {
         filter::mls(s, nl, &self.k, per);
+    }
+    fn wall_sums(&self, s: &State<D>, nl: &Neighbours, per: &Periodic<D>) -> Vec<f64> {
+        boundary::fluid_sums(s, nl, &self.k, per)
     }
     fn vorticity(&self, s: &State<D>, nl: &Neighbours, per: &Periodic<D>) -> Vec<f64> {
         forces::vorticity::<K, C, D>(s, nl, &self.k, per)

@@ -7,6 +7,7 @@
 //! REAL(4), so digits differ at the 1e-7 relative level); the simulated time and dt are kept in
 //! f32 as SPHysics does (its output cadence depends on that), unless the `time-f64` fix is on.
 
+pub mod boundary;
 pub mod correction;
 pub mod dispatch;
 pub mod eos;
@@ -54,7 +55,8 @@ pub struct State<const D: usize> {
     pub tedot: Vec<f64>,
     /// XSPH correction ε Σ … [`xcor`, `zcor`].
     pub xcor: Vec<SVector<f64, D>>,
-    /// SPS stress τ/ρ of the last force evaluation (zeros unless SPS).
+    /// SPS stress τ/ρ² of the last force evaluation (zeros unless SPS): the momentum term's
+    /// form, [`crate::solver::viscosity::Viscosity::stress`] over ρ.
     pub tau: Vec<SMatrix<f64, D, D>>,
 }
 

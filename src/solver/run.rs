@@ -1,6 +1,7 @@
 //! The main loop (ALGORITHMS.md §3), the integrators (§13), the variable time step (§14),
 //! `check_limits` (§19) and the legacy outputs at SPHysics' times (FORMATS.md §6).
 
+use super::boundary::{self, WallDensity};
 use super::dispatch::{physics, Physics};
 use super::eos::{Eos, IdealGas, Morris, Tait};
 use super::filter::Filter;
@@ -194,6 +195,11 @@ struct Sim<const D: usize> {
     file: PathBuf,
     /// The rough-channel model's per-particle parts (None for legacy cases).
     rough: Option<RoughRun>,
+    /// How the boundary particles' density evolves (the rough-channel block's `wall_density`).
+    walls: WallDensity,
+    /// [`WallDensity::Summation`]: ρ(t0) − Σ_f m W(t0) per boundary particle, set at the
+    /// first force evaluation.
+    wall_offset: Vec<f64>,
 }
 
 /// The rough-channel model's per-pass parts: the roughness drag (a body force applied after
@@ -428,8 +434,10 @@ impl<const D: usize> Sim<D> {
         }
         let dt0 = f64::from(d.dt);
         let mut g = State::<D>::gravity(f64::from(crate::gen::G));
+        let mut walls = WallDensity::Continuity;
         let rough = match d.rough_channel(&file)? {
             Some(r) => {
+                walls = WallDensity::from_code(r.wall_density);
                 // Gravity becomes the block's vector (tilted by the bed slope in a flume).
                 g[0] = r.gravity[0];
                 if D == 3 {
@@ -490,6 +498,8 @@ impl<const D: usize> Sim<D> {
             s,
             d,
             file,
+            walls,
+            wall_offset: Vec::new(),
         })
     }
 
@@ -577,6 +587,7 @@ impl<const D: usize> Sim<D> {
             self.nl_x0 = self.s.x.clone();
             self.nl_active = active;
         }
+        self.sync_walls();
         let (vd, pairs) = self.phys.forces(&mut self.s, &self.nl, &self.per);
         self.interactions += pairs;
         self.evaluations += 1;
@@ -597,16 +608,7 @@ impl<const D: usize> Sim<D> {
             return;
         };
         let s = &self.s;
-        let (mut bed, mut wall) = (0.0, 0.0);
-        for a in 0..s.nb {
-            let f = s.m[a] * s.acc[a][0];
-            let y = if D == 3 { s.x[a][1] } else { 0.5 * rr.width };
-            if y < 0.5 * rr.dx || y > rr.width - 0.5 * rr.dx {
-                wall += f;
-            } else {
-                bed += f;
-            }
-        }
+        let [bed, wall] = boundary_x_forces(s, rr.width, rr.dx);
         // Σ m g_x changes only when a particle is parked: recomputed then, not every step.
         let drive = match rr.drive {
             Some((lost, d)) if lost == self.lost => d,
@@ -699,7 +701,9 @@ impl<const D: usize> Sim<D> {
     }
 
     fn dbc_tick(&mut self) -> bool {
-        if !self.dbc {
+        // Summation walls take their density from the positions before each force
+        // evaluation ([`Self::forces`]), not from the integrator.
+        if !self.dbc || self.walls == WallDensity::Summation {
             return false;
         }
         self.nstep_dbc += 1;
@@ -955,7 +959,31 @@ impl<const D: usize> Sim<D> {
         }
     }
 
-    fn particles(&self) -> Particles {
+    /// [`WallDensity::Summation`]: sets the boundary densities (and P, c) from the current
+    /// positions; the offsets are taken at the first call. Called before every force
+    /// evaluation and before every output, so a frame's boundary densities are those of its
+    /// own positions (a restart from it continues the same function). A no-op otherwise.
+    fn sync_walls(&mut self) {
+        if !(self.dbc && self.walls == WallDensity::Summation) {
+            return;
+        }
+        let nb = self.s.nb;
+        let sums = self.phys.wall_sums(&self.s, &self.nl, &self.per);
+        if self.wall_offset.is_empty() {
+            self.wall_offset = (0..nb).map(|a| self.s.rho[a] - sums[a]).collect();
+        }
+        boundary::set_summation(
+            &mut self.s,
+            &sums,
+            &self.wall_offset,
+            f64::from(self.d.rho0),
+        );
+        self.eos.apply(&mut self.s, 0..nb);
+    }
+
+    /// The particles as written to PART/DETPART/EPART (boundary densities synced first).
+    fn particles(&mut self) -> Particles {
+        self.sync_walls();
         let dim = if D == 3 { Dim::Three } else { Dim::Two };
         let mut t = Particles::new(dim);
         for a in 0..self.s.len() {
@@ -1194,6 +1222,83 @@ pub fn stress_snapshot<const D: usize>(
         tau,
         nearest,
     })
+}
+
+/// Σ m a_x over the boundary particles, split into the bed and the side walls (a boundary
+/// particle within dx/2 of y = 0 or y = B belongs to a wall): the force the fluid's pair terms
+/// put on them (FLUME_FORCES `react_bed`, `react_wall`).
+fn boundary_x_forces<const D: usize>(s: &State<D>, width: f64, dx: f64) -> [f64; 2] {
+    let (mut bed, mut wall) = (0.0, 0.0);
+    for a in 0..s.nb {
+        let f = s.m[a] * s.acc[a][0];
+        let y = if D == 3 { s.x[a][1] } else { 0.5 * width };
+        if y < 0.5 * dx || y > width - 0.5 * dx {
+            wall += f;
+        } else {
+            bed += f;
+        }
+    }
+    [bed, wall]
+}
+
+/// The streamwise force of the fluid on the flume's bed and side walls in one saved frame,
+/// split by pair term: pressure, laminar viscosity and SPS stress (N). Each part is one force
+/// evaluation of the frame with the case's kernel and correction: pressure alone (viscosity
+/// 0), plus the laminar term, plus the SPS stress built from the frame's velocity gradients.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoundaryForceSplit {
+    /// Bed: [pressure, laminar, SPS].
+    pub bed: [f64; 3],
+    /// Side walls: [pressure, laminar, SPS].
+    pub wall: [f64; 3],
+}
+
+/// Evaluates [`BoundaryForceSplit`] for the flume case in `dir` (INDAT `d`) on the frame
+/// `parts`; `None` when the case is not a rough flume.
+pub fn boundary_force_split<const D: usize>(
+    d: &Indat,
+    dir: &Path,
+    parts: &Particles,
+) -> Result<Option<BoundaryForceSplit>> {
+    let mut d = d.clone();
+    d.np = parts.len() as i32;
+    let mut sim = Sim::<D>::new(d.clone(), parts, dir, &Fixes::default())?;
+    let Some((width, dx)) = sim.rough.as_ref().map(|r| (r.width, r.dx)) else {
+        return Ok(None);
+    };
+    let active = vec![true; sim.s.len()];
+    let nl = neighbours::build(&sim.s.x, &active, 2.0 * sim.h, &sim.per, sim.s.nb);
+    let file = dir.join("INDAT");
+    // Cumulative passes: pressure only, + laminar, + SPS (the case's own viscosity).
+    let mut totals = [[0.0; 2]; 3];
+    for (i, t) in totals.iter_mut().enumerate() {
+        let mut di = d.clone();
+        match i {
+            0 => {
+                di.i_viscos = 2;
+                di.viscos_val = 0.0;
+            }
+            1 => di.i_viscos = 2,
+            _ => {}
+        }
+        let phys = crate::solver::dispatch::physics::<D>(&di, &file)?;
+        // The pass's lagged stress is τ/ρ²; stress_field gives τ/ρ.
+        let (_, tau) = phys.stress_field(&sim.s, &nl, &sim.per);
+        sim.s.tau = tau.iter().zip(&sim.s.rho).map(|(t, r)| t / *r).collect();
+        phys.forces(&mut sim.s, &nl, &sim.per);
+        *t = boundary_x_forces(&sim.s, width, dx);
+    }
+    let part = |k: usize| {
+        [
+            totals[0][k],
+            totals[1][k] - totals[0][k],
+            totals[2][k] - totals[1][k],
+        ]
+    };
+    Ok(Some(BoundaryForceSplit {
+        bed: part(0),
+        wall: part(1),
+    }))
 }
 
 /// Runs the case in `opts.dir` as SPHYSICS_2D/3D does.

@@ -28,7 +28,7 @@ pub struct Pair<const D: usize> {
 pub trait Viscosity<const D: usize>: Copy + Send + Sync + 'static {
     /// True when the model needs velocity gradients and the SPS stress.
     const SPS: bool;
-    /// (acceleration of a, term2_a); `tau` holds τ/ρ of a and b (zero unless SPS).
+    /// (acceleration of a, term2_a); `tau` holds τ/ρ² of a and b (the stored [`crate::solver::State::tau`]) (zero unless SPS).
     fn pair(&self, p: &Pair<D>, tau: [&SMatrix<f64, D, D>; 2]) -> (SVector<f64, D>, f64);
     /// The SPS stress τ/ρ of a fluid particle at `x` with velocity gradient `grad`
     /// (`grad[(i, j)]` = ∂u_i/∂x_j); SPHysics' Smagorinsky form with `smag` = (0.12 Δl)² and
