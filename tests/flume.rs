@@ -313,6 +313,14 @@ fn every_shipped_flume_case_parses_and_the_coarse_ones_generate_their_documented
         n += 1;
     }
     assert_eq!(n, 12);
+    // Condition 1 with Boundary Conditions 3 (the seventh session's run): the same particles,
+    // the bed density by summation.
+    let c = sphysics::case::Case::read(&dir.join("Flume1_coarse_bc3.txt"), &opts).unwrap();
+    assert!(c.warnings.is_empty());
+    let g = sphysics::gen::generate(&c).unwrap();
+    assert_eq!((g.indat.np, g.indat.nb, g.indat.i_bc), (21_264, 5_328, 2));
+    let r = g.indat.rough_channel(Path::new("INDAT")).unwrap().unwrap();
+    assert_eq!(r.wall_density, 1);
 }
 
 /// `CASE` with the Boundary Conditions answer replaced and a run of `tmax` seconds writing
@@ -413,4 +421,37 @@ fn boundary_answer_3_makes_the_bed_density_a_function_of_the_fluid_positions() {
         misfit[0] > 0.2,
         "the clamped continuity integral drifts off them: {misfit:?}"
     );
+}
+
+#[test]
+fn force_on_the_bed_splits_by_pair_term_and_its_pressure_part_vanishes_on_the_lattice() {
+    // The generated channel: a lattice, symmetric up- and downstream of every bed particle,
+    // with the power-law flow over it. The pressure pairs push the bed straight down (no
+    // streamwise part), the laminar and SPS pairs drag it downstream.
+    let (g, dir) = common::generate_into(Path::new(CASE), Dim::Three, "flume_split");
+    let d = Indat::read(&dir.join("INDAT")).unwrap();
+    let split = |p: &Particles| {
+        sphysics::solver::run::boundary_force_split::<3>(&d, &dir, p)
+            .unwrap()
+            .expect("a flume")
+    };
+    let s = split(&g.particles);
+    let scale = s.bed[1].abs() + s.bed[2].abs();
+    assert!(s.bed[0].abs() < 1e-12 * scale, "{s:?}");
+    assert!(s.wall[0].abs() < 1e-12 * scale, "{s:?}");
+    assert!(s.bed[1] > 0.0 && s.bed[2] > 0.0, "{s:?}");
+    assert!(s.bed[2] > s.bed[1], "SPS dominates the laminar term: {s:?}");
+    // One first-layer particle 0.2 dx upstream: its pairs with the bed particles ahead of it
+    // (now farther) and behind it (nearer) no longer cancel. This channel runs the cubic
+    // spline, whose gradient peaks at r = dx (h = 1.5 dx): the nearer pairs repel *less*, the
+    // farther ones more, so the bed is pushed downstream.
+    let nb = d.nb as usize;
+    let mut p = g.particles.clone();
+    let a = (nb..p.len())
+        .find(|&a| p.z[a] < 1.5 * d.dx && p.x[a] > 0.05 && p.y[a] > 0.04 && p.y[a] < 0.06)
+        .unwrap();
+    p.x[a] -= 0.2 * d.dx;
+    let moved = split(&p);
+    assert!(moved.bed[0] > 3e-4 * scale, "{moved:?}");
+    let _ = std::fs::remove_dir_all(dir);
 }
