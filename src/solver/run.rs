@@ -1189,6 +1189,22 @@ pub struct StressSnapshot<const D: usize> {
     pub nearest: Vec<f64>,
 }
 
+/// The case in `dir` (its INDAT `d`) set up on the particles `parts` (a saved frame), with
+/// neighbour lists of radius 2h over all of them: the start of every post-processing
+/// evaluation of a frame.
+fn frame_sim<const D: usize>(
+    d: &Indat,
+    dir: &Path,
+    parts: &Particles,
+) -> Result<(Sim<D>, Neighbours)> {
+    let mut d = d.clone();
+    d.np = parts.len() as i32;
+    let sim = Sim::<D>::new(d, parts, dir, &Fixes::default())?;
+    let active = vec![true; sim.s.len()];
+    let nl = neighbours::build(&sim.s.x, &active, 2.0 * sim.h, &sim.per, sim.s.nb);
+    Ok((sim, nl))
+}
+
 /// Evaluates the velocity gradients and the SPS stress of the case in `dir` (its INDAT `d`)
 /// on the particles `parts` (a PART frame), with the case's kernel, correction and viscosity.
 pub fn stress_snapshot<const D: usize>(
@@ -1196,11 +1212,7 @@ pub fn stress_snapshot<const D: usize>(
     dir: &Path,
     parts: &Particles,
 ) -> Result<StressSnapshot<D>> {
-    let mut d = d.clone();
-    d.np = parts.len() as i32;
-    let sim = Sim::<D>::new(d, parts, dir, &Fixes::default())?;
-    let active = vec![true; sim.s.len()];
-    let nl = neighbours::build(&sim.s.x, &active, 2.0 * sim.h, &sim.per, sim.s.nb);
+    let (sim, nl) = frame_sim::<D>(d, dir, parts)?;
     let (grad, tau) = sim.phys.stress_field(&sim.s, &nl, &sim.per);
     let support2 = 4.0 * sim.h * sim.h;
     let (s, per) = (&sim.s, &sim.per);
@@ -1260,14 +1272,10 @@ pub fn boundary_force_split<const D: usize>(
     dir: &Path,
     parts: &Particles,
 ) -> Result<Option<BoundaryForceSplit>> {
-    let mut d = d.clone();
-    d.np = parts.len() as i32;
-    let mut sim = Sim::<D>::new(d.clone(), parts, dir, &Fixes::default())?;
+    let (mut sim, nl) = frame_sim::<D>(d, dir, parts)?;
     let Some((width, dx)) = sim.rough.as_ref().map(|r| (r.width, r.dx)) else {
         return Ok(None);
     };
-    let active = vec![true; sim.s.len()];
-    let nl = neighbours::build(&sim.s.x, &active, 2.0 * sim.h, &sim.per, sim.s.nb);
     let file = dir.join("INDAT");
     // Cumulative passes: pressure only, + laminar, + SPS (the case's own viscosity).
     let mut totals = [[0.0; 2]; 3];
@@ -1282,9 +1290,12 @@ pub fn boundary_force_split<const D: usize>(
             _ => {}
         }
         let phys = crate::solver::dispatch::physics::<D>(&di, &file)?;
-        // The pass's lagged stress is τ/ρ²; stress_field gives τ/ρ.
-        let (_, tau) = phys.stress_field(&sim.s, &nl, &sim.per);
-        sim.s.tau = tau.iter().zip(&sim.s.rho).map(|(t, r)| t / *r).collect();
+        if i == 2 {
+            // Only the case's own viscosity reads the stress (the laminar passes ignore it).
+            // The pass's lagged stress is τ/ρ²; stress_field gives τ/ρ.
+            let (_, tau) = phys.stress_field(&sim.s, &nl, &sim.per);
+            sim.s.tau = tau.iter().zip(&sim.s.rho).map(|(t, r)| t / *r).collect();
+        }
         phys.forces(&mut sim.s, &nl, &sim.per);
         *t = boundary_x_forces(&sim.s, width, dx);
     }
