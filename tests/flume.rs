@@ -14,6 +14,7 @@ use sphysics::io::part::Particles;
 use sphysics::io::Dim;
 use sphysics::post::stats::{compute, StatsOptions};
 use sphysics::solver::kernel::{CubicSpline, Kernel};
+use sphysics::solver::rough::MixingLength;
 use sphysics::solver::run::{run, RunOptions};
 use std::path::Path;
 
@@ -453,5 +454,85 @@ fn force_on_the_bed_splits_by_pair_term_and_its_pressure_part_vanishes_on_the_la
     p.x[a] -= 0.2 * d.dx;
     let moved = split(&p);
     assert!(moved.bed[0] > 3e-4 * scale, "{moved:?}");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn force_across_a_horizontal_cut_is_a_stress_and_its_pressure_part_vanishes_on_the_lattice() {
+    // `layer_force_split`: the pair forces of the fluid above a cut on the fluid below. On the
+    // generator's lattice (power-law flow) the pressure pairs cancel by symmetry, the SPS part
+    // is the modelled shear stress ρ l² (dU/dz)² over the cut's area, and a cut above all the
+    // fluid carries nothing (the pair forces are antisymmetric).
+    let (g, dir) = common::generate_into(Path::new(CASE), Dim::Three, "flume_layer_split");
+    let file = dir.join("INDAT");
+    let d = Indat::read(&file).unwrap();
+    let r = d.rough_channel(&file).unwrap().unwrap();
+    let dx = d.dx;
+    let layers = (r.depth / dx).round() as usize;
+    let mut cuts: Vec<f64> = (2..layers - 1).map(|j| (j as f64 + 0.5) * dx).collect();
+    cuts.push(r.depth + 3.0 * dx);
+    let split = |p: &Particles| {
+        sphysics::solver::run::layer_force_split::<3>(&d, &dir, p, &cuts)
+            .unwrap()
+            .expect("a flume")
+    };
+    let s = split(&g.particles);
+    let scale = s[0][2];
+    assert!(scale > 0.0, "{s:?}");
+    for c in &s {
+        assert!(
+            c[0].abs() < 1e-12 * scale,
+            "pressure part on the lattice: {s:?}"
+        );
+    }
+    let top = s.last().unwrap();
+    assert!(top.iter().all(|f| f.abs() < 1e-12 * scale), "{top:?}");
+    // The SPS part against the model's stress over the cut: Σ over the lattice's columns of
+    // ρ ½(l_x² + l_z²) (dU/dz)² dx L, with the directional lengths at the cut and the power
+    // law's gradient there.
+    let m = 2.8; // the case's exponent and initial bulk velocity (0.25 m/s)
+    let umax = 0.25 * (m + 1.0) / m;
+    let mix = MixingLength::new(r.depth, r.width);
+    let length = (g.particles.x.iter().fold(0.0f64, |a, &b| a.max(b)) / dx).round() * dx;
+    let columns = (r.width / dx).round() as usize;
+    for (z, f) in cuts.iter().zip(&s).take(cuts.len() - 1) {
+        let dudz = umax / (m * 0.044) * (z / 0.044).powf(1.0 / m - 1.0);
+        let want: f64 = (1..columns)
+            .map(|j| {
+                let l = mix.lengths(j as f64 * dx, *z);
+                1000.0 * MixingLength::coefficient(&l, 0, 2) * dudz * dudz * dx * length
+            })
+            .sum();
+        println!(
+            "cut {:.1} dx: SPS {:.4e} N, model {want:.4e} N",
+            z / dx,
+            f[2]
+        );
+        assert!(
+            (f[2] / want - 1.0).abs() < 0.1,
+            "cut {z}: {} vs {want}",
+            f[2]
+        );
+    }
+    // A particle of the third layer 0.2 dx upstream: the pressure pairs across the cuts below
+    // and above it no longer cancel, and still nothing crosses the cut above the fluid.
+    let nb = d.nb as usize;
+    let mut p = g.particles.clone();
+    let a = (nb..p.len())
+        .find(|&a| {
+            (p.z[a] / dx - 3.0).abs() < 0.1 && p.x[a] > 0.05 && p.y[a] > 0.04 && p.y[a] < 0.06
+        })
+        .unwrap();
+    p.x[a] -= 0.2 * dx;
+    let moved = split(&p);
+    assert!(moved[0][0].abs() > 1e-4 * scale, "{moved:?}");
+    assert!(
+        moved
+            .last()
+            .unwrap()
+            .iter()
+            .all(|f| f.abs() < 1e-12 * scale),
+        "{moved:?}"
+    );
     let _ = std::fs::remove_dir_all(dir);
 }

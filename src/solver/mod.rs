@@ -8,6 +8,7 @@
 //! f32 as SPHysics does (its output cadence depends on that), unless the `time-f64` fix is on.
 
 pub mod boundary;
+pub mod column;
 pub mod correction;
 pub mod dispatch;
 pub mod eos;

@@ -1272,13 +1272,81 @@ pub fn boundary_force_split<const D: usize>(
     dir: &Path,
     parts: &Particles,
 ) -> Result<Option<BoundaryForceSplit>> {
-    let (mut sim, nl) = frame_sim::<D>(d, dir, parts)?;
+    let Some(totals) = term_passes::<D>(
+        d,
+        dir,
+        parts,
+        |_| {},
+        |s, width, dx| boundary_x_forces(s, width, dx).to_vec(),
+    )?
+    else {
+        return Ok(None);
+    };
+    Ok(Some(BoundaryForceSplit {
+        bed: [totals[0][0], totals[1][0], totals[2][0]],
+        wall: [totals[0][1], totals[1][1], totals[2][1]],
+    }))
+}
+
+/// The streamwise force of the fluid above each height in `cuts` on the fluid below it, in
+/// one saved frame of a flume case, split by pair term as [`boundary_force_split`] splits the
+/// force on the bed: `[pressure, laminar, SPS]` per cut (N). The pair forces are
+/// antisymmetric, so the sum of m a_x over the fluid below a cut, with the boundary
+/// particles' masses set to zero, is what crosses the cut: its SPS part is the modelled shear
+/// stress over the cut's area, the rest the momentum the pressure and laminar pairs carry
+/// down. `None` when the case is not a rough flume.
+pub fn layer_force_split<const D: usize>(
+    d: &Indat,
+    dir: &Path,
+    parts: &Particles,
+    cuts: &[f64],
+) -> Result<Option<Vec<[f64; 3]>>> {
+    let totals = term_passes::<D>(
+        d,
+        dir,
+        parts,
+        |s| {
+            for a in 0..s.nb {
+                s.m[a] = 0.0;
+            }
+        },
+        |s, _, _| {
+            cuts.iter()
+                .map(|&c| {
+                    (s.nb..s.len())
+                        .filter(|&a| s.x[a][D - 1] < c)
+                        .map(|a| s.m[a] * s.acc[a][0])
+                        .sum()
+                })
+                .collect()
+        },
+    )?;
+    Ok(totals.map(|t| {
+        (0..cuts.len())
+            .map(|k| [t[0][k], t[1][k], t[2][k]])
+            .collect()
+    }))
+}
+
+/// Three force evaluations of a flume frame — pressure only (viscosity 0), plus the laminar
+/// term, plus the case's own viscosity with the SPS stress of the frame's velocity gradients —
+/// each reduced by `reduce(state, width, dx)` after `prepare` has edited the state (the stress
+/// is built before it); returns the three reductions' differences, i.e. the parts of each
+/// pair term, or `None` when the case is not a rough flume.
+fn term_passes<const D: usize>(
+    d: &Indat,
+    dir: &Path,
+    parts: &Particles,
+    prepare: impl Fn(&mut State<D>),
+    reduce: impl Fn(&State<D>, f64, f64) -> Vec<f64>,
+) -> Result<Option<[Vec<f64>; 3]>> {
+    let (sim, nl) = frame_sim::<D>(d, dir, parts)?;
     let Some((width, dx)) = sim.rough.as_ref().map(|r| (r.width, r.dx)) else {
         return Ok(None);
     };
     let file = dir.join("INDAT");
     // Cumulative passes: pressure only, + laminar, + SPS (the case's own viscosity).
-    let mut totals = [[0.0; 2]; 3];
+    let mut totals: [Vec<f64>; 3] = Default::default();
     for (i, t) in totals.iter_mut().enumerate() {
         let mut di = d.clone();
         match i {
@@ -1290,26 +1358,21 @@ pub fn boundary_force_split<const D: usize>(
             _ => {}
         }
         let phys = crate::solver::dispatch::physics::<D>(&di, &file)?;
+        let mut s = sim.s.clone();
         if i == 2 {
             // Only the case's own viscosity reads the stress (the laminar passes ignore it).
             // The pass's lagged stress is τ/ρ²; stress_field gives τ/ρ.
-            let (_, tau) = phys.stress_field(&sim.s, &nl, &sim.per);
-            sim.s.tau = tau.iter().zip(&sim.s.rho).map(|(t, r)| t / *r).collect();
+            let (_, tau) = phys.stress_field(&s, &nl, &sim.per);
+            s.tau = tau.iter().zip(&s.rho).map(|(t, r)| t / *r).collect();
         }
-        phys.forces(&mut sim.s, &nl, &sim.per);
-        *t = boundary_x_forces(&sim.s, width, dx);
+        prepare(&mut s);
+        phys.forces(&mut s, &nl, &sim.per);
+        *t = reduce(&s, width, dx);
     }
-    let part = |k: usize| {
-        [
-            totals[0][k],
-            totals[1][k] - totals[0][k],
-            totals[2][k] - totals[1][k],
-        ]
-    };
-    Ok(Some(BoundaryForceSplit {
-        bed: part(0),
-        wall: part(1),
-    }))
+    let [p, l, v] = totals;
+    let laminar: Vec<f64> = l.iter().zip(&p).map(|(l, p)| l - p).collect();
+    let sps: Vec<f64> = v.iter().zip(&l).map(|(v, l)| v - l).collect();
+    Ok(Some([p, laminar, sps]))
 }
 
 /// Runs the case in `opts.dir` as SPHYSICS_2D/3D does.

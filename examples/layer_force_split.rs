@@ -1,0 +1,43 @@
+//! The streamwise force that crosses horizontal cuts of a flume's fluid, split by pair term
+//! (pressure, laminar, SPS), in chosen PART frames of a run, beside what the uniform-flow
+//! balance needs there, ρ g_x (H − z) per bed area (`sphysics::solver::run::layer_force_split`):
+//! `cargo run --release --example layer_force_split -- DIR FRAME...`.
+use sphysics::io::indat::Indat;
+use sphysics::io::part::Particles;
+use sphysics::io::Dim;
+use std::path::PathBuf;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut args = std::env::args().skip(1);
+    let dir = PathBuf::from(args.next().ok_or("usage: DIR FRAME...")?);
+    let file = dir.join("INDAT");
+    let d = Indat::read(&file)?;
+    let r = d.rough_channel(&file)?.ok_or("not a rough flume case")?;
+    let dx = d.dx;
+    let layers = (r.depth / dx).round() as usize;
+    let cuts: Vec<f64> = (1..layers).map(|j| (j as f64 + 0.5) * dx).collect();
+    println!(
+        "frame cut_z/dx pressure laminar sps total needed (N; needed = drive of the fluid above)"
+    );
+    for f in args {
+        let parts = Particles::read(&dir.join(&f), Some(Dim::Three))?;
+        let split = sphysics::solver::run::layer_force_split::<3>(&d, &dir, &parts, &cuts)?
+            .ok_or("not a rough flume case")?;
+        for (c, s) in cuts.iter().zip(&split) {
+            let above: f64 = (d.nb as usize..parts.len())
+                .filter(|&a| parts.z[a] >= *c)
+                .map(|a| parts.m[a] * r.gravity[0])
+                .sum();
+            println!(
+                "{f} {:.1} {:.5} {:.5} {:.5} {:.5} {:.5}",
+                c / dx,
+                s[0],
+                s[1],
+                s[2],
+                s[0] + s[1] + s[2],
+                above
+            );
+        }
+    }
+    Ok(())
+}
