@@ -264,6 +264,22 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
         "{sm:?}"
     );
     assert!(sm.wall_share > 0.0 && sm.wall_share < 0.25, "{sm:?}");
+    // The force across the cuts between the six layers: what the fluid above hands down is
+    // of the order of its drive in this nearly steady window, and the SPS carries part of it.
+    assert_eq!(sm.cuts.len(), 5, "{:?}", sm.cuts);
+    for (i, c) in sm.cuts.iter().enumerate() {
+        let total: f64 = c.terms.iter().sum();
+        println!(
+            "cut {:.1} dx: pressure / laminar / SPS {:?}, total / drive above {:.3}",
+            c.z_over_dx,
+            c.terms,
+            total / c.drive_above
+        );
+        assert!(c.terms[2] > 0.0 && total / c.drive_above > 0.5 && total / c.drive_above < 2.0);
+        if i > 0 {
+            assert!(c.drive_above < sm.cuts[i - 1].drive_above);
+        }
+    }
     let files = st.write(&out, true).unwrap();
     for name in [
         "centreline.csv",

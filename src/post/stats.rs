@@ -289,6 +289,24 @@ pub struct Summary {
     /// Pressure of the top bed layer (z = 0, between the walls): mean and standard deviation
     /// over its particles, averaged over the frames (Pa). Hydrostatic: ρ0 g H, no spread.
     pub bed_pressure: [f64; 2],
+    /// The streamwise force across horizontal cuts between the fluid layers
+    /// ([`crate::solver::run::layer_force_split`]), averaged over the frames.
+    pub cuts: Vec<CutForce>,
+}
+
+/// The force that the fluid above a horizontal cut puts on the fluid below it, by pair term,
+/// beside the drive of the fluid above: in uniform flow the two are equal less the side
+/// walls' share, and the SPS part alone is the modelled shear stress times the cut's area.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct CutForce {
+    /// Height of the cut above the datum (m).
+    pub z: f64,
+    /// The same over dx.
+    pub z_over_dx: f64,
+    /// Pressure, laminar and SPS parts (N).
+    pub terms: [f64; 3],
+    /// Σ m g_x over the fluid above the cut (N).
+    pub drive_above: f64,
 }
 
 /// Particle spacing summed over the frames: the pairing diagnostic.
@@ -480,6 +498,17 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     let mut near = NearBed::default();
     let mut pairing = Spacing::default();
     let (mut bed_terms, mut wall_terms, mut bed_p) = ([0.0; 3], [0.0; 3], [0.0; 2]);
+    // Cuts halfway between the lattice's fluid layers.
+    let layers = (rough.depth / d.dx).round().max(1.0) as usize;
+    let cut_z: Vec<f64> = (1..layers).map(|j| (j as f64 + 0.5) * d.dx).collect();
+    let mut cuts: Vec<CutForce> = cut_z
+        .iter()
+        .map(|&z| CutForce {
+            z,
+            z_over_dx: z / d.dx,
+            ..CutForce::default()
+        })
+        .collect();
     for (t, f) in &chosen {
         let parts = Particles::read(&f.path, Some(Dim::Three))?;
         let snap = crate::solver::run::stress_snapshot::<3>(&d, dir, &parts)?;
@@ -531,10 +560,20 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         }
         near.add(&frame, *t >= t_last - eps);
         // The force on the bed by pair term, and the spread of the top bed layer's pressure.
-        if let Some(sp) = crate::solver::run::boundary_force_split::<3>(&d, dir, &parts)? {
+        if let Some((sp, cf)) = crate::solver::run::frame_force_split::<3>(&d, dir, &parts, &cut_z)?
+        {
             for k in 0..3 {
                 bed_terms[k] += sp.bed[k];
                 wall_terms[k] += sp.wall[k];
+            }
+            for ((c, f), z) in cuts.iter_mut().zip(&cf).zip(&cut_z) {
+                for (t, v) in c.terms.iter_mut().zip(f) {
+                    *t += v;
+                }
+                c.drive_above += (s.nb..s.len())
+                    .filter(|&a| s.x[a][2] >= *z)
+                    .map(|a| s.m[a] * rough.gravity[0])
+                    .sum::<f64>();
             }
         }
         let top: Vec<f64> = (0..s.nb)
@@ -557,6 +596,10 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     let bed_terms = bed_terms.map(|v| v / nf);
     let wall_terms = wall_terms.map(|v| v / nf);
     let bed_p = bed_p.map(|v| v / nf);
+    for c in &mut cuts {
+        c.terms = c.terms.map(|v| v / nf);
+        c.drive_above /= nf;
+    }
     // Bulk velocity and the force balance.
     let ff_path = dir.join("FLUME_FORCES");
     let ff = FlumeForces::read(&ff_path)?;
@@ -701,6 +744,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         bed_force_terms: bed_terms,
         wall_force_terms: wall_terms,
         bed_pressure: bed_p,
+        cuts,
     };
     Ok(FlumeStats {
         rough,
@@ -957,6 +1001,22 @@ impl FlumeStats {
             "top bed layer pressure: mean ± spread (Pa)",
             format!("{:.0} ± {:.0}", s.bed_pressure[0], s.bed_pressure[1]),
         );
+        for c in &s.cuts {
+            row(
+                &format!(
+                    "force across z = {:.1} dx: pressure / laminar / SPS, total / drive above (N)",
+                    c.z_over_dx
+                ),
+                format!(
+                    "{:.4e} / {:.4e} / {:.4e}, {:.4e} / {:.4e}",
+                    c.terms[0],
+                    c.terms[1],
+                    c.terms[2],
+                    c.terms.iter().sum::<f64>(),
+                    c.drive_above
+                ),
+            );
+        }
         row(
             "D3: wall share of the resistance (Yang–Lim H/(kB))",
             format!(

@@ -608,7 +608,7 @@ impl<const D: usize> Sim<D> {
             return;
         };
         let s = &self.s;
-        let [bed, wall] = boundary_x_forces(s, rr.width, rr.dx);
+        let [bed, wall] = boundary_x_forces(s, &s.m, rr.width, rr.dx);
         // Σ m g_x changes only when a particle is parked: recomputed then, not every step.
         let drive = match rr.drive {
             Some((lost, d)) if lost == self.lost => d,
@@ -1236,13 +1236,13 @@ pub fn stress_snapshot<const D: usize>(
     })
 }
 
-/// Σ m a_x over the boundary particles, split into the bed and the side walls (a boundary
+/// Σ m a_x over the boundary particles (masses `m`), split into the bed and the side walls (a boundary
 /// particle within dx/2 of y = 0 or y = B belongs to a wall): the force the fluid's pair terms
 /// put on them (FLUME_FORCES `react_bed`, `react_wall`).
-fn boundary_x_forces<const D: usize>(s: &State<D>, width: f64, dx: f64) -> [f64; 2] {
+fn boundary_x_forces<const D: usize>(s: &State<D>, m: &[f64], width: f64, dx: f64) -> [f64; 2] {
     let (mut bed, mut wall) = (0.0, 0.0);
-    for a in 0..s.nb {
-        let f = s.m[a] * s.acc[a][0];
+    for (a, m) in m.iter().enumerate().take(s.nb) {
+        let f = m * s.acc[a][0];
         let y = if D == 3 { s.x[a][1] } else { 0.5 * width };
         if y < 0.5 * dx || y > width - 0.5 * dx {
             wall += f;
@@ -1272,20 +1272,7 @@ pub fn boundary_force_split<const D: usize>(
     dir: &Path,
     parts: &Particles,
 ) -> Result<Option<BoundaryForceSplit>> {
-    let Some(totals) = term_passes::<D>(
-        d,
-        dir,
-        parts,
-        |_| {},
-        |s, width, dx| boundary_x_forces(s, width, dx).to_vec(),
-    )?
-    else {
-        return Ok(None);
-    };
-    Ok(Some(BoundaryForceSplit {
-        bed: [totals[0][0], totals[1][0], totals[2][0]],
-        wall: [totals[0][1], totals[1][1], totals[2][1]],
-    }))
+    Ok(frame_force_split::<D>(d, dir, parts, &[])?.map(|(b, _)| b))
 }
 
 /// The streamwise force of the fluid above each height in `cuts` on the fluid below it, in
@@ -1301,30 +1288,48 @@ pub fn layer_force_split<const D: usize>(
     parts: &Particles,
     cuts: &[f64],
 ) -> Result<Option<Vec<[f64; 3]>>> {
+    Ok(frame_force_split::<D>(d, dir, parts, cuts)?.map(|(_, c)| c))
+}
+
+/// [`boundary_force_split`] and [`layer_force_split`] from one set of three force passes.
+pub fn frame_force_split<const D: usize>(
+    d: &Indat,
+    dir: &Path,
+    parts: &Particles,
+    cuts: &[f64],
+) -> Result<Option<(BoundaryForceSplit, Vec<[f64; 3]>)>> {
+    let masses: Vec<f64> = parts.m.clone();
     let totals = term_passes::<D>(
         d,
         dir,
         parts,
         |s| {
+            // Boundary particles exert no force on the fluid; the force on them from the
+            // fluid (their acc) is unchanged, and is weighed with their own masses below.
             for a in 0..s.nb {
                 s.m[a] = 0.0;
             }
         },
-        |s, _, _| {
-            cuts.iter()
-                .map(|&c| {
-                    (s.nb..s.len())
-                        .filter(|&a| s.x[a][D - 1] < c)
-                        .map(|a| s.m[a] * s.acc[a][0])
-                        .sum()
-                })
-                .collect()
+        |s, width, dx| {
+            let mut out = boundary_x_forces(s, &masses, width, dx).to_vec();
+            out.extend(cuts.iter().map(|&c| {
+                (s.nb..s.len())
+                    .filter(|&a| s.x[a][D - 1] < c)
+                    .map(|a| s.m[a] * s.acc[a][0])
+                    .sum::<f64>()
+            }));
+            out
         },
     )?;
     Ok(totals.map(|t| {
-        (0..cuts.len())
-            .map(|k| [t[0][k], t[1][k], t[2][k]])
-            .collect()
+        let term = |k: usize| [t[0][k], t[1][k], t[2][k]];
+        (
+            BoundaryForceSplit {
+                bed: term(0),
+                wall: term(1),
+            },
+            (0..cuts.len()).map(|k| term(k + 2)).collect(),
+        )
     }))
 }
 
