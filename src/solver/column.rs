@@ -280,15 +280,24 @@ mod tests {
 
     #[test]
     fn steady_profile_balances_and_reproduces_the_spec_1d_check() {
-        // §8: at C_d = 0.45 the column gives Ū ≈ 0.31 / 0.37 / 0.43 / 0.46 m/s.
-        for (n, want) in [(1, 0.31), (2, 0.37), (3, 0.43), (4, 0.46)] {
+        // §8: at C_d = 0.45 the column gives Ū ≈ 0.31 / 0.37 / 0.43 / 0.46 m/s, and the C_d
+        // that gives Table 1's Ū (0.28 / 0.35 / 0.36 / 0.43) is 0.74 / 0.63 / 1.80 / 0.77. The
+        // spec does not give its discretisation; ours lands within 0.01 m/s and 12 %.
+        for (n, want, measured, cd) in [
+            (1, 0.31, 0.28, 0.74),
+            (2, 0.37, 0.35, 0.63),
+            (3, 0.43, 0.36, 1.80),
+            (4, 0.46, 0.43, 0.77),
+        ] {
             let c = condition(n);
             let e = c.steady().unwrap();
             assert!(
-                (e.u_bulk - want).abs() < 0.03,
+                (e.u_bulk - want).abs() < 0.01,
                 "cond {n}: {} vs {want}",
                 e.u_bulk
             );
+            let fit = c.c_d_for(measured).unwrap();
+            assert!((fit / cd - 1.0).abs() < 0.12, "cond {n}: C_d {fit} vs {cd}");
             // The steady profile is a fixed point of the transient equations.
             let mut r = vec![0.0; c.layers];
             c.rates(&e.u, &mut r);
