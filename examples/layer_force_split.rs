@@ -13,9 +13,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let file = dir.join("INDAT");
     let d = Indat::read(&file)?;
     let r = d.rough_channel(&file)?.ok_or("not a rough flume case")?;
-    let dx = d.dx;
-    let layers = (r.depth / dx).round() as usize;
-    let cuts: Vec<f64> = (1..layers).map(|j| (j as f64 + 0.5) * dx).collect();
+    let cuts = sphysics::solver::run::layer_cuts(r.depth, d.dx);
     println!(
         "frame cut_z/dx pressure laminar sps total needed (N; needed = drive of the fluid above)"
     );
@@ -23,19 +21,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let parts = Particles::read(&dir.join(&f), Some(Dim::Three))?;
         let split = sphysics::solver::run::layer_force_split::<3>(&d, &dir, &parts, &cuts)?
             .ok_or("not a rough flume case")?;
-        for (c, s) in cuts.iter().zip(&split) {
-            let above: f64 = (d.nb as usize..parts.len())
-                .filter(|&a| parts.z[a] >= *c)
-                .map(|a| parts.m[a] * r.gravity[0])
-                .sum();
+        for c in &split {
+            let [p, l, s] = c.terms;
             println!(
-                "{f} {:.1} {:.5} {:.5} {:.5} {:.5} {:.5}",
-                c / dx,
-                s[0],
-                s[1],
-                s[2],
-                s[0] + s[1] + s[2],
-                above
+                "{f} {:.1} {p:.5} {l:.5} {s:.5} {:.5} {:.5}",
+                c.z_over_dx,
+                p + l + s,
+                c.drive_above
             );
         }
     }

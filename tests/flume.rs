@@ -493,16 +493,16 @@ fn force_across_a_horizontal_cut_is_a_stress_and_its_pressure_part_vanishes_on_t
             .expect("a flume")
     };
     let s = split(&g.particles);
-    let scale = s[0][2];
+    let scale = s[0].terms[2];
     assert!(scale > 0.0, "{s:?}");
     for c in &s {
         assert!(
-            c[0].abs() < 1e-12 * scale,
+            c.terms[0].abs() < 1e-12 * scale,
             "pressure part on the lattice: {s:?}"
         );
     }
     let top = s.last().unwrap();
-    assert!(top.iter().all(|f| f.abs() < 1e-12 * scale), "{top:?}");
+    assert!(top.terms.iter().all(|f| f.abs() < 1e-12 * scale), "{top:?}");
     // The SPS part against the model's stress over the cut: Σ over the lattice's columns of
     // ρ ½(l_x² + l_z²) (dU/dz)² dx L, with the directional lengths at the cut and the power
     // law's gradient there.
@@ -522,12 +522,12 @@ fn force_across_a_horizontal_cut_is_a_stress_and_its_pressure_part_vanishes_on_t
         println!(
             "cut {:.1} dx: SPS {:.4e} N, model {want:.4e} N",
             z / dx,
-            f[2]
+            f.terms[2]
         );
         assert!(
-            (f[2] / want - 1.0).abs() < 0.1,
+            (f.terms[2] / want - 1.0).abs() < 0.1,
             "cut {z}: {} vs {want}",
-            f[2]
+            f.terms[2]
         );
     }
     // A particle of the third layer 0.2 dx upstream: the pressure pairs across the cuts below
@@ -541,11 +541,12 @@ fn force_across_a_horizontal_cut_is_a_stress_and_its_pressure_part_vanishes_on_t
         .unwrap();
     p.x[a] -= 0.2 * dx;
     let moved = split(&p);
-    assert!(moved[0][0].abs() > 1e-4 * scale, "{moved:?}");
+    assert!(moved[0].terms[0].abs() > 1e-4 * scale, "{moved:?}");
     assert!(
         moved
             .last()
             .unwrap()
+            .terms
             .iter()
             .all(|f| f.abs() < 1e-12 * scale),
         "{moved:?}"

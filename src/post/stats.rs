@@ -34,6 +34,7 @@ use crate::io::Dim;
 use crate::post::frames::{self, FrameKind};
 use crate::post::plot::{self, PlotSpec, Series, Style};
 use crate::solver::rough::{Roughness, Subregion, KAPPA};
+use crate::solver::run::CutForce;
 
 /// What `sphysics stats` does.
 #[derive(Debug, Clone)]
@@ -294,21 +295,6 @@ pub struct Summary {
     pub cuts: Vec<CutForce>,
 }
 
-/// The force that the fluid above a horizontal cut puts on the fluid below it, by pair term,
-/// beside the drive of the fluid above: in uniform flow the two are equal less the side
-/// walls' share, and the SPS part alone is the modelled shear stress times the cut's area.
-#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
-pub struct CutForce {
-    /// Height of the cut above the datum (m).
-    pub z: f64,
-    /// The same over dx.
-    pub z_over_dx: f64,
-    /// Pressure, laminar and SPS parts (N).
-    pub terms: [f64; 3],
-    /// Σ m g_x over the fluid above the cut (N).
-    pub drive_above: f64,
-}
-
 /// Particle spacing summed over the frames: the pairing diagnostic.
 #[derive(Debug, Default)]
 struct Spacing {
@@ -499,8 +485,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     let mut pairing = Spacing::default();
     let (mut bed_terms, mut wall_terms, mut bed_p) = ([0.0; 3], [0.0; 3], [0.0; 2]);
     // Cuts halfway between the lattice's fluid layers.
-    let layers = (rough.depth / d.dx).round().max(1.0) as usize;
-    let cut_z: Vec<f64> = (1..layers).map(|j| (j as f64 + 0.5) * d.dx).collect();
+    let cut_z = crate::solver::run::layer_cuts(rough.depth, d.dx);
     let mut cuts: Vec<CutForce> = cut_z
         .iter()
         .map(|&z| CutForce {
@@ -566,14 +551,11 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
                 bed_terms[k] += sp.bed[k];
                 wall_terms[k] += sp.wall[k];
             }
-            for ((c, f), z) in cuts.iter_mut().zip(&cf).zip(&cut_z) {
-                for (t, v) in c.terms.iter_mut().zip(f) {
+            for (c, f) in cuts.iter_mut().zip(&cf) {
+                for (t, v) in c.terms.iter_mut().zip(&f.terms) {
                     *t += v;
                 }
-                c.drive_above += (s.nb..s.len())
-                    .filter(|&a| s.x[a][2] >= *z)
-                    .map(|a| s.m[a] * rough.gravity[0])
-                    .sum::<f64>();
+                c.drive_above += f.drive_above;
             }
         }
         let top: Vec<f64> = (0..s.nb)

@@ -1275,82 +1275,61 @@ pub fn boundary_force_split<const D: usize>(
     Ok(frame_force_split::<D>(d, dir, parts, &[])?.map(|(b, _)| b))
 }
 
+/// The force that the fluid above a horizontal cut puts on the fluid below it, by pair term,
+/// beside the drive of the fluid above: in uniform flow the two are equal less the side
+/// walls' share, and the SPS part alone is the modelled shear stress times the cut's area.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct CutForce {
+    /// Height of the cut above the datum (m).
+    pub z: f64,
+    /// The same over dx.
+    pub z_over_dx: f64,
+    /// Pressure, laminar and SPS parts (N).
+    pub terms: [f64; 3],
+    /// Σ m g_x over the fluid above the cut (N).
+    pub drive_above: f64,
+}
+
+/// The cuts halfway between a flume lattice's fluid layers of spacing `dx` over `depth`:
+/// z = 1.5 dx, 2.5 dx, … below the top layer.
+pub fn layer_cuts(depth: f64, dx: f64) -> Vec<f64> {
+    let layers = (depth / dx).round().max(1.0) as usize;
+    (1..layers).map(|j| (j as f64 + 0.5) * dx).collect()
+}
+
 /// The streamwise force of the fluid above each height in `cuts` on the fluid below it, in
 /// one saved frame of a flume case, split by pair term as [`boundary_force_split`] splits the
-/// force on the bed: `[pressure, laminar, SPS]` per cut (N). The pair forces are
-/// antisymmetric, so the sum of m a_x over the fluid below a cut, with the boundary
-/// particles' masses set to zero, is what crosses the cut: its SPS part is the modelled shear
-/// stress over the cut's area, the rest the momentum the pressure and laminar pairs carry
-/// down. `None` when the case is not a rough flume.
+/// force on the bed ([`CutForce`]). The pair forces are antisymmetric, so the sum of m a_x
+/// over the fluid below a cut, with the boundary particles' masses set to zero, is what
+/// crosses the cut: its SPS part is the modelled shear stress over the cut's area, the rest
+/// the momentum the pressure and laminar pairs carry down. `None` when the case is not a
+/// rough flume.
 pub fn layer_force_split<const D: usize>(
     d: &Indat,
     dir: &Path,
     parts: &Particles,
     cuts: &[f64],
-) -> Result<Option<Vec<[f64; 3]>>> {
+) -> Result<Option<Vec<CutForce>>> {
     Ok(frame_force_split::<D>(d, dir, parts, cuts)?.map(|(_, c)| c))
 }
 
-/// [`boundary_force_split`] and [`layer_force_split`] from one set of three force passes.
+/// [`boundary_force_split`] and [`layer_force_split`] from one set of three force evaluations
+/// of the frame: pressure only (viscosity 0), plus the laminar term, plus the case's own
+/// viscosity with the SPS stress of the frame's velocity gradients. Each part of a pair term
+/// is the difference of two consecutive evaluations.
 pub fn frame_force_split<const D: usize>(
     d: &Indat,
     dir: &Path,
     parts: &Particles,
     cuts: &[f64],
-) -> Result<Option<(BoundaryForceSplit, Vec<[f64; 3]>)>> {
-    let masses: Vec<f64> = parts.m.clone();
-    let totals = term_passes::<D>(
-        d,
-        dir,
-        parts,
-        |s| {
-            // Boundary particles exert no force on the fluid; the force on them from the
-            // fluid (their acc) is unchanged, and is weighed with their own masses below.
-            for a in 0..s.nb {
-                s.m[a] = 0.0;
-            }
-        },
-        |s, width, dx| {
-            let mut out = boundary_x_forces(s, &masses, width, dx).to_vec();
-            out.extend(cuts.iter().map(|&c| {
-                (s.nb..s.len())
-                    .filter(|&a| s.x[a][D - 1] < c)
-                    .map(|a| s.m[a] * s.acc[a][0])
-                    .sum::<f64>()
-            }));
-            out
-        },
-    )?;
-    Ok(totals.map(|t| {
-        let term = |k: usize| [t[0][k], t[1][k], t[2][k]];
-        (
-            BoundaryForceSplit {
-                bed: term(0),
-                wall: term(1),
-            },
-            (0..cuts.len()).map(|k| term(k + 2)).collect(),
-        )
-    }))
-}
-
-/// Three force evaluations of a flume frame — pressure only (viscosity 0), plus the laminar
-/// term, plus the case's own viscosity with the SPS stress of the frame's velocity gradients —
-/// each reduced by `reduce(state, width, dx)` after `prepare` has edited the state (the stress
-/// is built before it); returns the three reductions' differences, i.e. the parts of each
-/// pair term, or `None` when the case is not a rough flume.
-fn term_passes<const D: usize>(
-    d: &Indat,
-    dir: &Path,
-    parts: &Particles,
-    prepare: impl Fn(&mut State<D>),
-    reduce: impl Fn(&State<D>, f64, f64) -> Vec<f64>,
-) -> Result<Option<[Vec<f64>; 3]>> {
+) -> Result<Option<(BoundaryForceSplit, Vec<CutForce>)>> {
     let (sim, nl) = frame_sim::<D>(d, dir, parts)?;
     let Some((width, dx)) = sim.rough.as_ref().map(|r| (r.width, r.dx)) else {
         return Ok(None);
     };
     let file = dir.join("INDAT");
-    // Cumulative passes: pressure only, + laminar, + SPS (the case's own viscosity).
+    let fluid = sim.s.nb..sim.s.len();
+    // Per evaluation: the force on the bed and on the walls, then the force across each cut.
     let mut totals: [Vec<f64>; 3] = Default::default();
     for (i, t) in totals.iter_mut().enumerate() {
         let mut di = d.clone();
@@ -1370,14 +1349,44 @@ fn term_passes<const D: usize>(
             let (_, tau) = phys.stress_field(&s, &nl, &sim.per);
             s.tau = tau.iter().zip(&s.rho).map(|(t, r)| t / *r).collect();
         }
-        prepare(&mut s);
+        // Boundary particles exert no force on the fluid; the force on them from the fluid
+        // (their acc) is unchanged and is weighed with their own masses (`sim.s.m`).
+        s.m[..s.nb].fill(0.0);
         phys.forces(&mut s, &nl, &sim.per);
-        *t = reduce(&s, width, dx);
+        *t = boundary_x_forces(&s, &sim.s.m, width, dx).to_vec();
+        t.extend(cuts.iter().map(|&c| {
+            fluid
+                .clone()
+                .filter(|&a| s.x[a][D - 1] < c)
+                .map(|a| s.m[a] * s.acc[a][0])
+                .sum::<f64>()
+        }));
     }
-    let [p, l, v] = totals;
-    let laminar: Vec<f64> = l.iter().zip(&p).map(|(l, p)| l - p).collect();
-    let sps: Vec<f64> = v.iter().zip(&l).map(|(v, l)| v - l).collect();
-    Ok(Some([p, laminar, sps]))
+    let term = |k: usize| {
+        let [p, l, v] = [totals[0][k], totals[1][k], totals[2][k]];
+        [p, l - p, v - l]
+    };
+    let cut_forces = cuts
+        .iter()
+        .enumerate()
+        .map(|(k, &z)| CutForce {
+            z,
+            z_over_dx: z / dx,
+            terms: term(k + 2),
+            drive_above: fluid
+                .clone()
+                .filter(|&a| sim.s.x[a][D - 1] >= z)
+                .map(|a| sim.s.m[a] * sim.g[0])
+                .sum(),
+        })
+        .collect();
+    Ok(Some((
+        BoundaryForceSplit {
+            bed: term(0),
+            wall: term(1),
+        },
+        cut_forces,
+    )))
 }
 
 /// Runs the case in `opts.dir` as SPHYSICS_2D/3D does.
