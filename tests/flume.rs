@@ -264,6 +264,16 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
         "{sm:?}"
     );
     assert!(sm.wall_share > 0.0 && sm.wall_share < 0.25, "{sm:?}");
+    // The paper's central claim, a priori: on this same velocity field the stock Smagorinsky
+    // SPS (C_s = 0.12, Δl = 0.87 dx, about a fourteenth of the crest's mixing length) gives a
+    // small fraction of the crest stress the mixing lengths give, and misses the analytical line
+    // by far more.
+    assert!(
+        sm.crest_stock_tau_over_tau_b > 0.0
+            && sm.crest_stock_tau_over_tau_b < 0.2 * sm.crest_tau_over_tau_b
+            && sm.centreline_stock_tau_error > 2.0 * sm.centreline_tau_error,
+        "{sm:?}"
+    );
     // The force across the cuts between the six layers: what the fluid above hands down is
     // of the order of its drive in this nearly steady window, and the SPS carries part of it.
     assert_eq!(sm.cuts.len(), 5, "{:?}", sm.cuts);
@@ -292,6 +302,11 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
     }
     let centre = std::fs::read_to_string(out.join("centreline.csv")).unwrap();
     assert!(centre.lines().count() >= 4, "{centre}");
+    assert!(centre
+        .lines()
+        .next()
+        .unwrap()
+        .ends_with(",tau_analytic_over_tau_b,tau_stock_sps_over_tau_b"));
     let parts = Particles::read(&dir.join("EPART"), Some(Dim::Three)).unwrap();
     assert_eq!(parts.len(), g.particles.len());
     let _ = std::fs::remove_dir_all(dir);

@@ -33,8 +33,10 @@ use crate::io::part::Particles;
 use crate::io::Dim;
 use crate::post::frames::{self, FrameKind};
 use crate::post::plot::{self, PlotSpec, Series, Style};
+use crate::solver::forces::PassConsts;
 use crate::solver::rough::{Roughness, Subregion, KAPPA};
 use crate::solver::run::CutForce;
+use crate::solver::viscosity::sps_stress;
 
 /// What `sphysics stats` does.
 #[derive(Debug, Clone)]
@@ -80,6 +82,8 @@ pub struct Cell {
     pub visc_xz: f64,
     /// Σ viscous τ_xy (Pa).
     pub visc_xy: f64,
+    /// Σ stock SPS τ_xz (Pa) on the same velocity gradients (a priori).
+    pub stock_xz: f64,
 }
 
 /// The means of one bin.
@@ -97,6 +101,8 @@ pub struct CellMean {
     pub tau_xy: [f64; 3],
     /// ⟨u′u′⟩ (m²/s²).
     pub uu: f64,
+    /// The stock Smagorinsky SPS τ_xz (Pa) the same velocity field would give (a priori).
+    pub stock_xz: f64,
 }
 
 impl Cell {
@@ -123,6 +129,7 @@ impl Cell {
                 -rho * (self.uv / n - u[0] * u[1]),
             ],
             uu: self.uu / n - u[0] * u[0],
+            stock_xz: self.stock_xz / n,
         }
     }
 }
@@ -152,6 +159,7 @@ struct Sample {
     sps_xy: f64,
     visc_xz: f64,
     visc_xy: f64,
+    stock_xz: f64,
 }
 
 impl Bins {
@@ -202,6 +210,7 @@ impl Bins {
         c.sps_xy += s.sps_xy;
         c.visc_xz += s.visc_xz;
         c.visc_xy += s.visc_xy;
+        c.stock_xz += s.stock_xz;
     }
 }
 
@@ -236,6 +245,11 @@ pub struct Summary {
     pub centreline_total_tau_error: f64,
     /// Centreline SPS+viscous stress at the crest bin over τ_b.
     pub crest_tau_over_tau_b: f64,
+    /// A priori: the centreline τ error, as `centreline_tau_error`, had the stock Smagorinsky
+    /// SPS (C_s = 0.12, SPHysics' Δl) stood in for the case's SPS on the same velocity field.
+    pub centreline_stock_tau_error: f64,
+    /// A priori: the stock SPS + viscous stress at the crest bin over τ_b, on the same field.
+    pub crest_stock_tau_over_tau_b: f64,
     /// Lateral bed shear at the crest: peak, mean and wall-bin values over τ_b.
     pub bed_shear_peak: f64,
     /// Mean over the width.
@@ -437,6 +451,8 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     }
     let rho0 = f64::from(d.rho0);
     let nu = f64::from(d.viscos_val);
+    // The stock Smagorinsky SPS of the same case, evaluated a priori on the frames' gradients.
+    let stock = PassConsts::of(&d, 3);
     let (width, depth) = (rough.width, rough.depth);
     let bin = o.bin.unwrap_or(5.0 / 3.0 * d.dx);
     if !(bin > 0.0 && bin.is_finite()) {
@@ -535,6 +551,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
                 sps_xy: rho * tau[(0, 1)],
                 visc_xz: rho * nu * (g[(0, 2)] + g[(2, 0)]),
                 visc_xy: rho * nu * (g[(0, 1)] + g[(1, 0)]),
+                stock_xz: rho * sps_stress(g, stock.smag, stock.blin)[(0, 2)],
             };
             section.add(&smp);
             centre.add(&smp);
@@ -628,7 +645,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     let tau_b = rough.tau_b(rho0);
     // Centreline errors above the crest.
     let (mut eu, mut nu_, mut et, mut ett, mut nt) = (0.0, 0, 0.0, 0.0, 0);
-    let mut crest_tau = f64::NAN;
+    let (mut crest_tau, mut crest_stock, mut es) = (f64::NAN, f64::NAN, 0.0);
     for iz in 0..centre.count[1] {
         let z = centre.centre(0, iz)[1];
         let m = centre.cell(0, iz).mean();
@@ -637,6 +654,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         }
         if crest_tau.is_nan() {
             crest_tau = (m.tau_xz[0] + m.tau_xz[1]) / tau_b;
+            crest_stock = (m.stock_xz + m.tau_xz[1]) / tau_b;
         }
         if let Some(ul) = log_law(&rough, z) {
             eu += (m.u[0] - ul).abs() / ul;
@@ -645,6 +663,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         let line = tau_line(&rough, rho0, z);
         et += (m.tau_xz[0] + m.tau_xz[1] - line).abs() / tau_b;
         ett += (m.tau_xz.iter().sum::<f64>() - line).abs() / tau_b;
+        es += (m.stock_xz + m.tau_xz[1] - line).abs() / tau_b;
         nt += 1;
     }
     // Lateral bed shear at the crest.
@@ -703,6 +722,8 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         centreline_tau_error: et / nt.max(1) as f64,
         centreline_total_tau_error: ett / nt.max(1) as f64,
         crest_tau_over_tau_b: crest_tau,
+        centreline_stock_tau_error: es / nt.max(1) as f64,
+        crest_stock_tau_over_tau_b: crest_stock,
         bed_shear_peak: peak,
         bed_shear_mean: mean_shear,
         bed_shear_wall: wall_shear,
@@ -792,8 +813,8 @@ impl FlumeStats {
     }
 
     /// The centreline rows: z, ŷ, U, U_log, SPS, viscous, Reynolds, total and analytical
-    /// stress over τ_b.
-    pub fn centreline_rows(&self) -> Vec<[f64; 9]> {
+    /// stress over τ_b, and the stock SPS stress over τ_b on the same field (a priori).
+    pub fn centreline_rows(&self) -> Vec<[f64; 10]> {
         let r = &self.rough;
         let tb = self.summary.tau_b;
         (0..self.centre.count[1])
@@ -817,6 +838,7 @@ impl FlumeStats {
                         m.tau_xz[2] / tb,
                         m.tau_xz.iter().sum::<f64>() / tb,
                         line,
+                        m.stock_xz / tb,
                     ]
                 })
             })
@@ -838,7 +860,7 @@ impl FlumeStats {
         put("section_map.csv", self.section_csv(&self.map))?;
         let mut c = String::from(
             "z,y_hat,U,U_loglaw,tau_sps_over_tau_b,tau_visc_over_tau_b,tau_reynolds_over_tau_b,\
-             tau_total_over_tau_b,tau_analytic_over_tau_b\n",
+             tau_total_over_tau_b,tau_analytic_over_tau_b,tau_stock_sps_over_tau_b\n",
         );
         for r in self.centreline_rows() {
             c.push_str(&r.map(fmt).join(","));
@@ -920,6 +942,14 @@ impl FlumeStats {
         row(
             "SPS + viscous τ at the crest / τ_b",
             format!("{:.3}", s.crest_tau_over_tau_b),
+        );
+        row(
+            "a priori, stock SPS on this velocity field: centreline τ error (% of τ_b), crest τ / τ_b",
+            format!(
+                "{:.1} %, {:.3}",
+                100.0 * s.centreline_stock_tau_error,
+                s.crest_stock_tau_over_tau_b
+            ),
         );
         row(
             "bed shear at the crest: peak / mean / walls (× τ_b)",
@@ -1077,6 +1107,15 @@ impl FlumeStats {
                     Style::Markers,
                 ),
                 Series::new("total (with resolved −ρu′w′)", col(7), Style::Line),
+                Series::new(
+                    "stock SPS + viscous, same field (a priori)",
+                    col(9)
+                        .iter()
+                        .zip(col(5))
+                        .map(|(a, b)| (a.0 + b.0, a.1))
+                        .collect(),
+                    Style::Line,
+                ),
                 Series::new("ρ g S0 (H − z)", col(8), Style::Dashed),
             ],
         )?;
@@ -1173,6 +1212,7 @@ mod tests {
             sps_xy: 0.0,
             visc_xz: 0.5,
             visc_xy: 0.0,
+            stock_xz: 0.25,
         }
     }
 

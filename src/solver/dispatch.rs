@@ -211,16 +211,7 @@ fn with_correction<K: Kernel, const D: usize>(
 /// Builds the physics of a case from its INDAT.
 pub fn physics<const D: usize>(d: &Indat, file: &Path) -> Result<Box<dyn Physics<D>>> {
     let h = f64::from(d.h);
-    let dp = if D == 3 {
-        (d.dx * d.dx + d.dy * d.dy + d.dz * d.dz).sqrt() / 2.0
-    } else {
-        (d.dx * d.dx + d.dz * d.dz).sqrt() / 2.0
-    };
-    let pc = PassConsts {
-        eps: f64::from(d.eps),
-        smag: (0.12 * dp).powi(2),
-        blin: 2.0 / 3.0 * 0.0066 * dp * dp,
-    };
+    let pc = PassConsts::of(d, D);
     match d.i_kernel {
         1 => with_correction::<Gaussian, D>(d, file, Gaussian::new(h, D), "Gaussian", pc),
         2 => with_correction::<Quadratic, D>(d, file, Quadratic::new(h, D), "quadratic", pc),

@@ -22,6 +22,23 @@ pub struct PassConsts {
     pub blin: f64,
 }
 
+impl PassConsts {
+    /// The constants of a case: ε from INDAT and the SPS constants from SPHysics' filter
+    /// width Δl = √(dx² + dy² + dz²)/2 (2D: √(dx² + dz²)/2). SPHysics: `Smag`, `Blin_const`.
+    pub fn of(d: &crate::io::indat::Indat, dim: usize) -> Self {
+        let dl = if dim == 3 {
+            (d.dx * d.dx + d.dy * d.dy + d.dz * d.dz).sqrt() / 2.0
+        } else {
+            (d.dx * d.dx + d.dz * d.dz).sqrt() / 2.0
+        };
+        Self {
+            eps: f64::from(d.eps),
+            smag: (0.12 * dl).powi(2),
+            blin: 2.0 / 3.0 * 0.0066 * dl * dl,
+        }
+    }
+}
+
 #[derive(Clone, Copy)]
 struct Rates<const D: usize> {
     acc: SVector<f64, D>,
