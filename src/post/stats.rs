@@ -512,7 +512,8 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         .collect();
     for (t, f) in &chosen {
         let parts = Particles::read(&f.path, Some(Dim::Three))?;
-        let snap = crate::solver::run::stress_snapshot::<3>(&d, dir, &parts)?;
+        let eval = crate::solver::run::Frame::<3>::new(&d, dir, &parts)?;
+        let snap = eval.stress_snapshot();
         let s = &snap.state;
         fluid_particles = s.len() - s.nb;
         pairing.add(&snap.nearest[s.nb..], d.dx, *t >= t_last - eps);
@@ -562,8 +563,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         }
         near.add(&frame, *t >= t_last - eps);
         // The force on the bed by pair term, and the spread of the top bed layer's pressure.
-        if let Some((sp, cf)) = crate::solver::run::frame_force_split::<3>(&d, dir, &parts, &cut_z)?
-        {
+        if let Some((sp, cf)) = eval.force_split(&cut_z)? {
             for k in 0..3 {
                 bed_terms[k] += sp.bed[k];
                 wall_terms[k] += sp.wall[k];
