@@ -11,6 +11,8 @@
 //!   with the run's own kernel and viscosity ([`crate::solver::run::stress_snapshot`]); the
 //!   viscous ρ ν0 (∂u/∂z + ∂w/∂x); the resolved Reynolds stress −ρ(⟨uw⟩ − ⟨u⟩⟨w⟩) about the
 //!   bin mean. The "SPH shear stress" compared with the paper is SPS + viscous (§6.3).
+//!   Beside it, a priori, the stock Smagorinsky SPS stress (C_s = 0.12, SPHysics' Δl) of the
+//!   same frames' velocity gradients: what the stock closure would give on this flow.
 //! * **Centreline** profile: particles with |y − B/2| ≤ Δ/2, z-bins from the bed.
 //! * **Lateral bed shear**: the z-bin centred on the crest z = h_d, for every y-bin.
 //! * **Maps**: U, V, W over U_max and τ over τ_b, averaged over the window and over its last
