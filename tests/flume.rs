@@ -265,9 +265,9 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
     );
     assert!(sm.wall_share > 0.0 && sm.wall_share < 0.25, "{sm:?}");
     // The paper's central claim, a priori: on this same velocity field the stock Smagorinsky
-    // SPS (C_s = 0.12, Δl = 0.87 dx, about a fourteenth of the crest's mixing length) gives a
-    // small fraction of the crest stress the mixing lengths give, and misses the analytical line
-    // by far more.
+    // SPS (length C_s Δl = 0.12 × 0.87 dx, a small fraction of the crest's mixing length) gives
+    // a small fraction of the crest stress the mixing lengths give, and misses the analytical
+    // line by far more.
     assert!(
         sm.crest_stock_tau_over_tau_b > 0.0
             && sm.crest_stock_tau_over_tau_b < 0.2 * sm.crest_tau_over_tau_b
@@ -345,14 +345,23 @@ fn every_shipped_flume_case_parses_and_the_coarse_ones_generate_their_documented
         n += 1;
     }
     assert_eq!(n, 12);
-    // Condition 1 with Boundary Conditions 3 (the seventh session's run): the same particles,
-    // the bed density by summation.
-    let c = sphysics::case::Case::read(&dir.join("Flume1_coarse_bc3.txt"), &opts).unwrap();
-    assert!(c.warnings.is_empty());
-    let g = sphysics::gen::generate(&c).unwrap();
-    assert_eq!((g.indat.np, g.indat.nb, g.indat.i_bc), (21_264, 5_328, 2));
-    let r = g.indat.rough_channel(Path::new("INDAT")).unwrap().unwrap();
-    assert_eq!(r.wall_density, 1);
+    // Conditions 1 and 4 with Boundary Conditions 3 (the seventh and ninth sessions' runs):
+    // the same particles, the bed density by summation.
+    for (name, np, nb) in [
+        ("Flume1_coarse_bc3", 21_264, 5_328),
+        ("Flume4_coarse_bc3", 29_304, 6_408),
+    ] {
+        let c = sphysics::case::Case::read(&dir.join(format!("{name}.txt")), &opts).unwrap();
+        assert!(c.warnings.is_empty());
+        let g = sphysics::gen::generate(&c).unwrap();
+        assert_eq!(
+            (g.indat.np, g.indat.nb, g.indat.i_bc),
+            (np, nb, 2),
+            "{name}"
+        );
+        let r = g.indat.rough_channel(Path::new("INDAT")).unwrap().unwrap();
+        assert_eq!(r.wall_density, 1, "{name}");
+    }
 }
 
 /// `CASE` with the Boundary Conditions answer replaced and a run of `tmax` seconds writing
