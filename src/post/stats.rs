@@ -1089,6 +1089,14 @@ impl FlumeStats {
             ],
         )?;
         files.push(p);
+        // Column k plus the viscous stress (column 5), against ŷ.
+        let plus_viscous = |k: usize| -> Vec<(f64, f64)> {
+            col(k)
+                .iter()
+                .zip(col(5))
+                .map(|(a, b)| (a.0 + b.0, a.1))
+                .collect()
+        };
         let p = out.join("centreline_tau.svg");
         plot::write_svg(
             &p,
@@ -1099,23 +1107,11 @@ impl FlumeStats {
                 ..Default::default()
             },
             &[
-                Series::new(
-                    "SPS + viscous",
-                    col(4)
-                        .iter()
-                        .zip(col(5))
-                        .map(|(a, b)| (a.0 + b.0, a.1))
-                        .collect(),
-                    Style::Markers,
-                ),
+                Series::new("SPS + viscous", plus_viscous(4), Style::Markers),
                 Series::new("total (with resolved −ρu′w′)", col(7), Style::Line),
                 Series::new(
                     "stock SPS + viscous, same field (a priori)",
-                    col(9)
-                        .iter()
-                        .zip(col(5))
-                        .map(|(a, b)| (a.0 + b.0, a.1))
-                        .collect(),
+                    plus_viscous(9),
                     Style::Line,
                 ),
                 Series::new("ρ g S0 (H − z)", col(8), Style::Dashed),

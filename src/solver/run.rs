@@ -1190,14 +1190,17 @@ pub struct StressSnapshot<const D: usize> {
 }
 
 /// The case in `dir` (its INDAT `d`) set up on the particles of one saved frame, with
-/// neighbour lists of radius 2h over all of them: the start of every post-processing
-/// evaluation of a frame ([`Frame::stress_snapshot`], [`Frame::force_split`]), built once per
-/// frame.
+/// neighbour lists of radius 2h over all of them and the frame's velocity gradients and SPS
+/// stress: the start of every post-processing evaluation of a frame
+/// ([`Frame::stress_snapshot`], [`Frame::force_split`]), built once per frame.
 pub struct Frame<const D: usize> {
     sim: Sim<D>,
     nl: Neighbours,
-    d: Indat,
-    dir: PathBuf,
+    /// ∂u_i/∂x_j and τ/ρ per particle ([`Physics::stress_field`]).
+    grad: Vec<SMatrix<f64, D, D>>,
+    tau: Vec<SMatrix<f64, D, D>>,
+    /// The case's INDAT, the location of errors in rebuilding its physics.
+    file: PathBuf,
 }
 
 impl<const D: usize> Frame<D> {
@@ -1205,35 +1208,23 @@ impl<const D: usize> Frame<D> {
     pub fn new(d: &Indat, dir: &Path, parts: &Particles) -> Result<Self> {
         let mut d = d.clone();
         d.np = parts.len() as i32;
-        let sim = Sim::<D>::new(d.clone(), parts, dir, &Fixes::default())?;
+        let sim = Sim::<D>::new(d, parts, dir, &Fixes::default())?;
         let active = vec![true; sim.s.len()];
         let nl = neighbours::build(&sim.s.x, &active, 2.0 * sim.h, &sim.per, sim.s.nb);
+        let (grad, tau) = sim.phys.stress_field(&sim.s, &nl, &sim.per);
         Ok(Self {
             sim,
             nl,
-            d,
-            dir: dir.to_path_buf(),
+            grad,
+            tau,
+            file: dir.join("INDAT"),
         })
     }
-}
 
-/// Evaluates the velocity gradients and the SPS stress of the case in `dir` (its INDAT `d`)
-/// on the particles `parts` (a PART frame), with the case's kernel, correction and viscosity.
-pub fn stress_snapshot<const D: usize>(
-    d: &Indat,
-    dir: &Path,
-    parts: &Particles,
-) -> Result<StressSnapshot<D>> {
-    Ok(Frame::<D>::new(d, dir, parts)?.stress_snapshot())
-}
-
-impl<const D: usize> Frame<D> {
     /// [`stress_snapshot`] of this frame.
     pub fn stress_snapshot(&self) -> StressSnapshot<D> {
-        let (sim, nl) = (&self.sim, &self.nl);
-        let (grad, tau) = sim.phys.stress_field(&sim.s, nl, &sim.per);
-        let support2 = 4.0 * sim.h * sim.h;
-        let (s, per) = (&sim.s, &sim.per);
+        let (s, nl, per) = (&self.sim.s, &self.nl, &self.sim.per);
+        let support2 = 4.0 * self.sim.h * self.sim.h;
         let nearest = (0..s.len())
             .into_par_iter()
             .map(|a| {
@@ -1247,12 +1238,88 @@ impl<const D: usize> Frame<D> {
             })
             .collect();
         StressSnapshot {
-            state: sim.s.clone(),
-            grad,
-            tau,
+            state: s.clone(),
+            grad: self.grad.clone(),
+            tau: self.tau.clone(),
             nearest,
         }
     }
+
+    /// [`frame_force_split`] of this frame.
+    pub fn force_split(&self, cuts: &[f64]) -> Result<Option<(BoundaryForceSplit, Vec<CutForce>)>> {
+        let (sim, nl) = (&self.sim, &self.nl);
+        let Some((width, dx)) = sim.rough.as_ref().map(|r| (r.width, r.dx)) else {
+            return Ok(None);
+        };
+        let fluid = sim.s.nb..sim.s.len();
+        // Per evaluation: the force on the bed and on the walls, then the force across each cut.
+        let mut totals: [Vec<f64>; 3] = Default::default();
+        for (i, t) in totals.iter_mut().enumerate() {
+            let mut s = sim.s.clone();
+            // Pressure only and + laminar: the case rebuilt with those viscosities; the last
+            // pass is the case's own physics with the frame's stress (the pass's lagged stress
+            // is τ/ρ²; stress_field gives τ/ρ; the laminar passes ignore it).
+            let rebuilt = if i < 2 {
+                let mut di = sim.d.clone();
+                di.i_viscos = 2;
+                if i == 0 {
+                    di.viscos_val = 0.0;
+                }
+                Some(crate::solver::dispatch::physics::<D>(&di, &self.file)?)
+            } else {
+                s.tau = self.tau.iter().zip(&s.rho).map(|(t, r)| t / *r).collect();
+                None
+            };
+            let phys = rebuilt.as_deref().unwrap_or(sim.phys.as_ref());
+            // Boundary particles exert no force on the fluid; the force on them from the fluid
+            // (their acc) is unchanged and is weighed with their own masses (`sim.s.m`).
+            s.m[..s.nb].fill(0.0);
+            phys.forces(&mut s, nl, &sim.per);
+            *t = boundary_x_forces(&s, &sim.s.m, width, dx).to_vec();
+            t.extend(cuts.iter().map(|&c| {
+                fluid
+                    .clone()
+                    .filter(|&a| s.x[a][D - 1] < c)
+                    .map(|a| s.m[a] * s.acc[a][0])
+                    .sum::<f64>()
+            }));
+        }
+        let term = |k: usize| {
+            let [p, l, v] = [totals[0][k], totals[1][k], totals[2][k]];
+            [p, l - p, v - l]
+        };
+        let cut_forces = cuts
+            .iter()
+            .enumerate()
+            .map(|(k, &z)| CutForce {
+                z,
+                z_over_dx: z / dx,
+                terms: term(k + 2),
+                drive_above: fluid
+                    .clone()
+                    .filter(|&a| sim.s.x[a][D - 1] >= z)
+                    .map(|a| sim.s.m[a] * sim.g[0])
+                    .sum(),
+            })
+            .collect();
+        Ok(Some((
+            BoundaryForceSplit {
+                bed: term(0),
+                wall: term(1),
+            },
+            cut_forces,
+        )))
+    }
+}
+
+/// Evaluates the velocity gradients and the SPS stress of the case in `dir` (its INDAT `d`)
+/// on the particles `parts` (a PART frame), with the case's kernel, correction and viscosity.
+pub fn stress_snapshot<const D: usize>(
+    d: &Indat,
+    dir: &Path,
+    parts: &Particles,
+) -> Result<StressSnapshot<D>> {
+    Ok(Frame::<D>::new(d, dir, parts)?.stress_snapshot())
 }
 
 /// Σ m a_x over the boundary particles (masses `m`), split into the bed and the side walls (a boundary
@@ -1343,77 +1410,6 @@ pub fn frame_force_split<const D: usize>(
     cuts: &[f64],
 ) -> Result<Option<(BoundaryForceSplit, Vec<CutForce>)>> {
     Frame::<D>::new(d, dir, parts)?.force_split(cuts)
-}
-
-impl<const D: usize> Frame<D> {
-    /// [`frame_force_split`] of this frame.
-    pub fn force_split(&self, cuts: &[f64]) -> Result<Option<(BoundaryForceSplit, Vec<CutForce>)>> {
-        let (sim, nl, d) = (&self.sim, &self.nl, &self.d);
-        let dir = self.dir.as_path();
-        let Some((width, dx)) = sim.rough.as_ref().map(|r| (r.width, r.dx)) else {
-            return Ok(None);
-        };
-        let file = dir.join("INDAT");
-        let fluid = sim.s.nb..sim.s.len();
-        // Per evaluation: the force on the bed and on the walls, then the force across each cut.
-        let mut totals: [Vec<f64>; 3] = Default::default();
-        for (i, t) in totals.iter_mut().enumerate() {
-            let mut di = d.clone();
-            match i {
-                0 => {
-                    di.i_viscos = 2;
-                    di.viscos_val = 0.0;
-                }
-                1 => di.i_viscos = 2,
-                _ => {}
-            }
-            let phys = crate::solver::dispatch::physics::<D>(&di, &file)?;
-            let mut s = sim.s.clone();
-            if i == 2 {
-                // Only the case's own viscosity reads the stress (the laminar passes ignore it).
-                // The pass's lagged stress is τ/ρ²; stress_field gives τ/ρ.
-                let (_, tau) = phys.stress_field(&s, nl, &sim.per);
-                s.tau = tau.iter().zip(&s.rho).map(|(t, r)| t / *r).collect();
-            }
-            // Boundary particles exert no force on the fluid; the force on them from the fluid
-            // (their acc) is unchanged and is weighed with their own masses (`sim.s.m`).
-            s.m[..s.nb].fill(0.0);
-            phys.forces(&mut s, nl, &sim.per);
-            *t = boundary_x_forces(&s, &sim.s.m, width, dx).to_vec();
-            t.extend(cuts.iter().map(|&c| {
-                fluid
-                    .clone()
-                    .filter(|&a| s.x[a][D - 1] < c)
-                    .map(|a| s.m[a] * s.acc[a][0])
-                    .sum::<f64>()
-            }));
-        }
-        let term = |k: usize| {
-            let [p, l, v] = [totals[0][k], totals[1][k], totals[2][k]];
-            [p, l - p, v - l]
-        };
-        let cut_forces = cuts
-            .iter()
-            .enumerate()
-            .map(|(k, &z)| CutForce {
-                z,
-                z_over_dx: z / dx,
-                terms: term(k + 2),
-                drive_above: fluid
-                    .clone()
-                    .filter(|&a| sim.s.x[a][D - 1] >= z)
-                    .map(|a| sim.s.m[a] * sim.g[0])
-                    .sum(),
-            })
-            .collect();
-        Ok(Some((
-            BoundaryForceSplit {
-                bed: term(0),
-                wall: term(1),
-            },
-            cut_forces,
-        )))
-    }
 }
 
 /// Runs the case in `opts.dir` as SPHYSICS_2D/3D does.
