@@ -18,6 +18,7 @@ pub mod kernel;
 pub mod neighbours;
 pub mod rough;
 pub mod run;
+pub mod shifting;
 pub mod viscosity;
 
 use nalgebra::{SMatrix, SVector};
