@@ -541,6 +541,13 @@ pub fn render(s: &Summary) -> String {
                     "continuity"
                 }
             );
+            if r.shift_a > 0.0 {
+                let _ = writeln!(
+                    o,
+                    "  particle shifting: A = {}, cap {} dx per step",
+                    r.shift_a, r.shift_cap
+                );
+            }
         }
     }
     if let Some(r) = s.ipart_rows {

@@ -924,8 +924,8 @@ fn every_answered_question_has_its_wording() {
     assert_eq!(unique.len(), ids.len(), "duplicate ids");
     assert_eq!(
         ids.len(),
-        128,
-        "120 of SPHysicsgen and 8 of the mixing-length SPS and the flume"
+        129,
+        "120 of SPHysicsgen and 9 of sphysics-rs (the mixing-length SPS, the flume, shifting)"
     );
     assert_eq!(question_text("nonsense", Dim::Two), None);
     assert_eq!(

@@ -58,18 +58,38 @@ fn legacy_indat_has_no_block_and_a_broken_block_is_located() {
     assert!((r.gravity[0].hypot(r.gravity[2]) - 9.81f32 as f64).abs() < 1e-6);
     assert!((r.k - (1.0 + (1.0 - 2.0 * 0.044 / r.width).sqrt())).abs() < 1e-12);
     assert_eq!((r.h_d, r.c_d, r.sampling), (0.008, 0.45, 1));
-    // A block written before `wall_density` existed (one record fewer) still reads, as the
-    // SPHysics continuity; a 20th record of 1 is the summation (Boundary Conditions answer 3).
-    assert_eq!(r.wall_density, 0);
-    let old = lines[..lines.len() - 1].join("\n") + "\n";
-    let o = Indat::parse(Path::new("INDAT"), &old).unwrap();
-    assert_eq!(o.rough_channel(Path::new("INDAT")).unwrap(), Some(r));
+    // Blocks written before the shifting records (two fewer) and before `wall_density`
+    // (three fewer) still read, as no shifting and the SPHysics continuity; a 20th record of
+    // 1 is the summation (Boundary Conditions answer 3).
+    assert_eq!((r.wall_density, r.shift_a, r.shift_cap), (0, 0.0, 0.0));
+    for drop in [2, 3] {
+        let old = lines[..lines.len() - drop].join("\n") + "\n";
+        let o = Indat::parse(Path::new("INDAT"), &old).unwrap();
+        assert_eq!(
+            o.rough_channel(Path::new("INDAT")).unwrap(),
+            Some(r),
+            "{drop}"
+        );
+    }
+    let one = lines[..lines.len() - 1].join("\n") + "\n";
+    let e = Indat::parse(Path::new("INDAT"), &one)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("records in the block"), "{e}");
     let mut l2: Vec<String> = text.lines().map(str::to_string).collect();
-    let last = l2.len() - 1;
+    let last = l2.len() - 3;
     l2[last] = l2[last].replacen("0.0000000000000000", "1.0000000000000000", 1);
     let n = Indat::parse(Path::new("INDAT"), &(l2.join("\n") + "\n")).unwrap();
     let rn = n.rough_channel(Path::new("INDAT")).unwrap().unwrap();
     assert_eq!(rn.wall_density, 1);
+    // A shifting coefficient with a cap of 0 is refused, naming the record.
+    let mut l3: Vec<String> = text.lines().map(str::to_string).collect();
+    let a = l3.len() - 2;
+    l3[a] = l3[a].replacen("0.0000000000000000", "2.0000000000000000", 1);
+    let e = Indat::parse(Path::new("INDAT"), &(l3.join("\n") + "\n"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("shift_cap") && e.contains("0 < cap"), "{e}");
     let _ = std::fs::remove_dir_all(dir);
 }
 
@@ -575,5 +595,129 @@ fn force_across_a_horizontal_cut_is_a_stress_and_its_pressure_part_vanishes_on_t
             .all(|f| f.abs() < 1e-12 * scale),
         "{moved:?}"
     );
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// `CASE` with the Wendland kernel and the density filter answer 12 (MLS with particle
+/// shifting) and its answer.
+fn shifting_variant(tag: &str) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(CASE).unwrap();
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    assert!(lines[1].contains("Kernel"));
+    lines[1] = "5                    Kernel: 5=Wendland (as the shipped coarse cases)".into();
+    assert!(lines[3].contains("Density Filter"));
+    lines[3] = "12                   Density Filter: 12 = MLS with particle shifting".into();
+    lines.insert(
+        5,
+        "2,0.1                Particle shifting: A, cap (fraction of dx)".into(),
+    );
+    let p = std::env::temp_dir().join(format!("sphysics_{tag}_{}.txt", std::process::id()));
+    std::fs::write(&p, lines.join("\n") + "\n").unwrap();
+    p
+}
+
+#[test]
+fn filter_answer_12_adds_shifting_which_spreads_a_disturbed_channel_and_keeps_its_surface() {
+    use sphysics::solver::kernel::Wendland;
+    use sphysics::solver::neighbours::{self, Periodic};
+    use sphysics::solver::shifting::{apply, shifts, Shifting};
+    // The answer: the filter stays MLS, the shifting goes to INDAT's rough-channel block.
+    let case = shifting_variant("flume_shift");
+    let opts = sphysics::case::parse::ParseOptions {
+        dim: Dim::Three,
+        ..Default::default()
+    };
+    let c = sphysics::case::Case::read(&case, &opts).unwrap();
+    assert_eq!(c.density_filter, 2);
+    assert_eq!(c.ndt_filter_perform, 30);
+    assert_eq!(
+        c.shifting,
+        Some(sphysics::case::ShiftSpec { a: 2.0, cap: 0.1 })
+    );
+    let (g, dir) = common::generate_into(&case, Dim::Three, "flume_shift");
+    let _ = std::fs::remove_file(&case);
+    let d = Indat::read(&dir.join("INDAT")).unwrap();
+    assert_eq!(d.i_density_filter, 2);
+    let r = d.rough_channel(&dir.join("INDAT")).unwrap().unwrap();
+    assert_eq!((r.shift_a, r.shift_cap), (2.0, 0.1));
+    // The generated channel (power-law velocity) with every fluid particle displaced by up to
+    // ±0.3 dx per axis (a fixed pseudo-random pattern), then 200 shifts of dt = 5e-4 s
+    // (about 0.1 s of the flow's own steps).
+    let dx = d.dx;
+    let nb = d.nb as usize;
+    let mut p = g.particles.clone();
+    let jitter = |a: usize, k: usize| {
+        let t = ((a * 3 + k) as f64 * 12.9898).sin() * 43758.5453;
+        0.6 * dx * (t - t.floor() - 0.5)
+    };
+    let ztop = (nb..p.len()).map(|a| p.z[a]).fold(f64::MIN, f64::max);
+    for a in nb..p.len() {
+        p.x[a] += jitter(a, 0);
+        p.y[a] += jitter(a, 1);
+        if p.z[a] < ztop - 0.5 * dx {
+            p.z[a] += jitter(a, 2);
+        }
+    }
+    let snap = sphysics::solver::run::stress_snapshot::<3>(&d, &dir, &p).unwrap();
+    let mut s = snap.state;
+    let xs: Vec<f64> = (nb..s.len()).map(|a| s.x[a][0]).collect();
+    let lx =
+        xs.iter().fold(f64::MIN, |m, &x| m.max(x)) - xs.iter().fold(f64::MAX, |m, &x| m.min(x));
+    let per = Periodic::<3> {
+        length: [(lx / dx).round() * dx + dx, 0.0, 0.0],
+        min: [0.0; 3],
+    };
+    // The share of the fluid whose nearest fluid neighbour is closer than 0.6 dx, and the
+    // smallest such distance over dx.
+    let paired = |s: &sphysics::solver::State<3>| -> (f64, f64) {
+        let near: Vec<f64> = (nb..s.len())
+            .map(|a| {
+                (nb..s.len())
+                    .filter(|&b| b != a)
+                    .map(|b| per.delta(&s.x[a], &s.x[b]).norm())
+                    .fold(f64::MAX, f64::min)
+                    / dx
+            })
+            .collect();
+        let n = near.iter().filter(|&&r| r < 0.6).count();
+        (
+            n as f64 / near.len() as f64,
+            near.iter().copied().fold(f64::MAX, f64::min),
+        )
+    };
+    let before = paired(&s);
+    let h = f64::from(d.h);
+    let k = Wendland::new(h, 3);
+    let sh = Shifting {
+        a: r.shift_a,
+        max_dx: r.shift_cap,
+        dx,
+    };
+    let active = vec![true; s.len()];
+    let (mut moved_max, mut top_max) = (0.0f64, f64::MIN);
+    for _ in 0..200 {
+        let nl = neighbours::build(&s.x, &active, 2.0 * h, &per, nb);
+        let z = shifts(&s, &nl, &k, &per, &sh, 5e-4);
+        moved_max = z.iter().map(|z| z.dr.norm()).fold(moved_max, f64::max);
+        apply(&mut s, &z);
+    }
+    for a in nb..s.len() {
+        top_max = top_max.max(s.x[a][2]);
+        assert!(s.x[a][2] > 0.0, "particle {a} went into the bed");
+    }
+    let after = paired(&s);
+    eprintln!("paired {before:?} -> {after:?}, top {top_max} vs {ztop}, max shift {moved_max}");
+    assert!(before.0 > 0.1, "the disturbance pairs {before:?}");
+    assert!(
+        after.0 < 0.5 * before.0,
+        "paired share {before:?} -> {after:?}"
+    );
+    assert!(
+        after.1 > before.1 + 0.1,
+        "closest pair {before:?} -> {after:?}"
+    );
+    assert!(moved_max <= 0.1 * dx * (1.0 + 1e-12), "cap: {moved_max}");
+    // The free surface stays where it was (its normal part of each shift is removed).
+    assert!(top_max < ztop + 0.25 * dx, "top {top_max} vs {ztop}");
     let _ = std::fs::remove_dir_all(dir);
 }

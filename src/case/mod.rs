@@ -33,6 +33,10 @@ pub struct Case {
     pub density_filter: i32,
     /// Filter cadence (0 when no filter). SPHysics: `ndt_FilterPerform`.
     pub ndt_filter_perform: i32,
+    /// Particle shifting after each step ([`crate::solver::shifting`]): the answer
+    /// `density_filter` + 10 of a 3D rough flume, then its coefficients. No SPHysics
+    /// equivalent.
+    pub shifting: Option<ShiftSpec>,
     /// 0 none, 1 KC, 2 KGC. SPHysics: `i_kernelcorrection`.
     pub kernel_correction: i32,
     /// 1 artificial, 2 laminar, 3 laminar + SPS. SPHysics: `i_viscos`.
@@ -140,6 +144,15 @@ pub enum Geometry {
     /// The periodic rough-bed flume of Gabreil et al. (2022) (geometry 4, 3D only; no
     /// SPHysics equivalent).
     Flume(FlumeGeometry),
+}
+
+/// The particle-shifting answers (density filter answer + 10, rough flume only).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShiftSpec {
+    /// Coefficient A of δr = −A h |u| dt ∇C (Lind et al. 2012: 2).
+    pub a: f64,
+    /// Cap on one step's |δr|, as a fraction of dx.
+    pub cap: f64,
 }
 
 /// The mixing-length SPS answers (`viscosity` = 4): ROUGH_CHANNEL_MODEL.md §3.2.

@@ -166,6 +166,9 @@ const KERNELS: &[i32] = &[1, 2, 3, 5];
 const ALGORITHMS: &[i32] = &[1, 2, 3, 4];
 /// `i_densityFilter`.
 const FILTERS: &[i32] = &[0, 1, 2];
+/// `i_densityFilter` in 3D: 10, 11, 12 (the filter 0, 1, 2 with particle shifting after each
+/// step, rough flume only) are ours; the case stores the filter with [`Case::shifting`].
+const FILTERS_3D: &[i32] = &[0, 1, 2, 10, 11, 12];
 /// `i_kernelcorrection`.
 const CORRECTIONS: &[i32] = &[0, 1, 2];
 /// `i_viscos` (4, the mixing-length SPS, is ours).
@@ -212,6 +215,10 @@ const Q_ALGORITHM: &str =
     "Time-stepping algorithm (1 Predictor-corrector, 2 Verlet, 3 Symplectic, 4 Beeman)";
 const Q_VERLET: &str = "ndt_VerletPerform (Verlet: steps between Euler steps)";
 const Q_FILTER: &str = "Density filter (0 None, 1 Shepard, 2 MLS)";
+const Q_FILTER_3D: &str = "Density filter (0 None, 1 Shepard, 2 MLS; + 10: with particle \
+                           shifting, rough flume only)";
+const Q_SHIFTING: &str = "Particle shifting: coefficient A (Lind et al. 2012: 2), cap per step \
+                          (fraction of dx)";
 const Q_FILTER_NDT: &str = "ndt_FilterPerform (steps between density filter applications)";
 const Q_CORRECTION: &str =
     "Kernel correction (0 None, 1 Kernel correction, 2 Gradient kernel correction)";
@@ -370,8 +377,9 @@ const QUESTIONS: &[(&str, &str, &str)] = &[
     ("kernel", Q_KERNEL, Q_KERNEL),
     ("algorithm", Q_ALGORITHM, Q_ALGORITHM),
     ("ndt_verlet_perform", Q_VERLET, Q_VERLET),
-    ("density_filter", Q_FILTER, Q_FILTER),
+    ("density_filter", Q_FILTER, Q_FILTER_3D),
     ("ndt_filter_perform", Q_FILTER_NDT, Q_FILTER_NDT),
+    ("shifting", Q_SHIFTING, Q_SHIFTING),
     ("kernel_correction", Q_CORRECTION, Q_CORRECTION),
     ("viscosity", Q_VISCOSITY, Q_VISCOSITY),
     ("viscos_val", Q_VISCOS_VAL, Q_VISCOS_VAL),
@@ -748,6 +756,7 @@ impl<'o> Parser<'o> {
             ndt_verlet_perform: 0,
             density_filter: 0,
             ndt_filter_perform: 0,
+            shifting: None,
             kernel_correction: 0,
             viscosity: 0,
             viscos_val: 0.0,
@@ -784,6 +793,14 @@ impl<'o> Parser<'o> {
         };
         self.header(&mut c)?;
         let geometry = self.geometry_choice(&mut c)?;
+        if c.shifting.is_some() && geometry != 4 {
+            return Err(Error::parse(
+                Location::new(self.rd.file(), self.line_of("density_filter")),
+                Q_FILTER_3D,
+                "0, 1 or 2 (10-12, particle shifting, needs the rough flume: geometry 4)",
+                format!("{} with geometry {geometry}", c.density_filter + 10),
+            ));
+        }
         if c.wall_density == 1 && geometry != 4 {
             return Err(Error::parse(
                 Location::new(self.rd.file(), self.line_of("bc")),
@@ -827,9 +844,15 @@ impl<'o> Parser<'o> {
         if c.algorithm == 2 {
             c.ndt_verlet_perform = self.int("ndt_verlet_perform")?.value;
         }
-        c.density_filter = self.code("density_filter", FILTERS, "filter")?.value;
+        let filters = if self.three() { FILTERS_3D } else { FILTERS };
+        c.density_filter = self.code("density_filter", filters, "filter")?.value;
+        let shifting = c.density_filter >= 10;
+        c.density_filter %= 10;
         if c.density_filter > 0 {
             c.ndt_filter_perform = self.int("ndt_filter_perform")?.value;
+        }
+        if shifting {
+            c.shifting = Some(self.shifting()?);
         }
         c.kernel_correction = self
             .code("kernel_correction", CORRECTIONS, "kernel correction")?
@@ -853,6 +876,29 @@ impl<'o> Parser<'o> {
             c.mixing = Some(self.mixing()?);
         }
         Ok(())
+    }
+
+    /// shifting (density filter answer + 10 only): A and the cap.
+    fn shifting(&mut self) -> Result<super::ShiftSpec> {
+        let a = self.ask("shifting", &[("A", Kind::Real), ("cap", Kind::Real)])?;
+        let (coef, cap) = (a.real(0), a.real(1));
+        if !(coef > 0.0 && coef.is_finite()) {
+            return Err(self.reject(
+                &a.items[0],
+                format!("{Q_SHIFTING} [A]"),
+                "A > 0",
+                coef.to_string(),
+            ));
+        }
+        if !(cap > 0.0 && cap <= 0.5) {
+            return Err(self.reject(
+                &a.items[1],
+                format!("{Q_SHIFTING} [cap]"),
+                "0 < cap ≤ 0.5",
+                cap.to_string(),
+            ));
+        }
+        Ok(super::ShiftSpec { a: coef, cap })
     }
 
     /// mixing (viscosity 4 only): distribution and κ.

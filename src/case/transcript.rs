@@ -701,6 +701,7 @@ pub const ECHOES: &[(&str, &[EchoLine])] = &[
     ("compiler", INT),
     ("precision", INT),
     // sphysics-rs answers (the mixing-length SPS and the rough flume), echoed in REAL(8).
+    ("shifting", REAL8),
     ("mixing", &[("", &[I, R8])]),
     ("flume.dims", REAL8),
     ("flume.spacing", REAL8),

@@ -797,6 +797,8 @@ pub fn rough_channel(case: &Case) -> Option<RoughChannel> {
                 k_s: f.reference.k_s,
                 sampling: r.map_or(0, |r| r.sampling),
                 wall_density: case.wall_density,
+                shift_a: case.shifting.map_or(0.0, |s| s.a),
+                shift_cap: case.shifting.map_or(0.0, |s| s.cap),
             })
         }
         _ if mixing > 0 => Some(RoughChannel {

@@ -252,15 +252,22 @@ pub struct RoughChannel {
     /// ([`crate::solver::boundary::WallDensity`]). Blocks written before it existed (18
     /// records after the tag) read as 0.
     pub wall_density: i32,
+    /// Particle shifting coefficient A ([`crate::solver::shifting`]); 0 = off. Blocks written
+    /// before it existed (18 or 19 records after the tag) read as 0.
+    pub shift_a: f64,
+    /// Cap on one step's shift, as a fraction of dx (0 when shifting is off).
+    pub shift_cap: f64,
 }
 
 impl RoughChannel {
     /// Number of records in the block, the tag included.
-    pub const RECORDS: usize = 20;
+    pub const RECORDS: usize = 22;
     /// Number of records in a block written before `wall_density` existed.
     pub const RECORDS_V1: usize = 19;
+    /// Number of records in a block written before the shifting records existed.
+    pub const RECORDS_V2: usize = 20;
     /// Record names, in file order after the tag.
-    pub const NAMES: [&'static str; 19] = [
+    pub const NAMES: [&'static str; 21] = [
         "gx",
         "gy",
         "gz",
@@ -280,6 +287,8 @@ impl RoughChannel {
         "k_s",
         "sampling",
         "wall_density",
+        "shift_a",
+        "shift_cap",
     ];
 
     fn values(&self) -> [f64; Self::RECORDS] {
@@ -305,6 +314,8 @@ impl RoughChannel {
             self.k_s,
             f64::from(self.sampling),
             f64::from(self.wall_density),
+            self.shift_a,
+            self.shift_cap,
         ]
     }
 
@@ -376,13 +387,21 @@ impl Indat {
                 rest[0].text.trim().to_string(),
             ));
         }
-        if rest.len() != RoughChannel::RECORDS && rest.len() != RoughChannel::RECORDS_V1 {
+        if ![
+            RoughChannel::RECORDS,
+            RoughChannel::RECORDS_V2,
+            RoughChannel::RECORDS_V1,
+        ]
+        .contains(&rest.len())
+        {
             let k = rest.len().min(RoughChannel::RECORDS);
             return Err(bad(
                 k.min(RoughChannel::RECORDS - 1),
                 format!(
-                    "{} (or, written before wall_density, {}) records in the block",
+                    "{} (or, written before shifting, {}; before wall_density, {}) records in \
+                     the block",
                     RoughChannel::RECORDS,
+                    RoughChannel::RECORDS_V2,
                     RoughChannel::RECORDS_V1
                 ),
                 format!("{}", rest.len()),
@@ -418,6 +437,8 @@ impl Indat {
             k_s: v[17],
             sampling: int(18, 0..=1)?,
             wall_density: if v.len() > 19 { int(19, 0..=1)? } else { 0 },
+            shift_a: v.get(20).copied().unwrap_or(0.0),
+            shift_cap: v.get(21).copied().unwrap_or(0.0),
         };
         for (k, x) in v.iter().enumerate() {
             if !x.is_finite() {
@@ -441,6 +462,20 @@ impl Indat {
             if r.k <= 0.0 {
                 return Err(bad(12, "a ratio k > 0".into(), r.k.to_string()));
             }
+        }
+        if r.shift_a < 0.0 {
+            return Err(bad(
+                20,
+                "A ≥ 0 (0 = no shifting)".into(),
+                r.shift_a.to_string(),
+            ));
+        }
+        if r.shift_a > 0.0 && !(r.shift_cap > 0.0 && r.shift_cap <= 0.5) {
+            return Err(bad(
+                21,
+                "0 < cap ≤ 0.5 with shifting on".into(),
+                r.shift_cap.to_string(),
+            ));
         }
         Ok(Some(r))
     }

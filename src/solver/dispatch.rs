@@ -9,6 +9,7 @@ use super::forces::{self, PassConsts};
 use super::kernel::{CubicSpline, Gaussian, Kernel, Quadratic, Wendland};
 use super::neighbours::{Neighbours, Periodic};
 use super::rough::MixingLength;
+use super::shifting::{self, Shift, Shifting};
 use super::viscosity::{Artificial, Laminar, LaminarMixingSps, LaminarSps, Viscosity};
 use super::State;
 use crate::error::{Error, Location, Result};
@@ -40,6 +41,15 @@ pub trait Physics<const D: usize>: Send + Sync {
         nl: &Neighbours,
         per: &Periodic<D>,
     ) -> (Vec<SMatrix<f64, D, D>>, Vec<SMatrix<f64, D, D>>);
+    /// The particle shifts of a step of length `dt` ([`crate::solver::shifting::shifts`]).
+    fn shifts(
+        &self,
+        s: &State<D>,
+        nl: &Neighbours,
+        per: &Periodic<D>,
+        sh: &Shifting,
+        dt: f64,
+    ) -> Vec<Shift<D>>;
     /// W(0).
     fn w0(&self) -> f64;
     /// A name for logs: kernel / correction / viscosity.
@@ -97,6 +107,16 @@ impl<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize> Physics<D>
             })
             .collect();
         (grad, tau)
+    }
+    fn shifts(
+        &self,
+        s: &State<D>,
+        nl: &Neighbours,
+        per: &Periodic<D>,
+        sh: &Shifting,
+        dt: f64,
+    ) -> Vec<Shift<D>> {
+        shifting::shifts(s, nl, &self.k, per, sh, dt)
     }
     fn w0(&self) -> f64 {
         self.k.w0()

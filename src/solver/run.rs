@@ -7,6 +7,7 @@ use super::eos::{Eos, IdealGas, Morris, Tait};
 use super::filter::Filter;
 use super::neighbours::{self, Neighbours, Periodic};
 use super::rough::{Roughness, Subregion};
+use super::shifting::{self, Shifting};
 use super::State;
 use crate::error::{Error, Location, Result};
 use crate::io::dt::{Dt, DtRow, HEADER};
@@ -200,6 +201,8 @@ struct Sim<const D: usize> {
     /// [`WallDensity::Summation`]: ρ(t0) − Σ_f m W(t0) per boundary particle, set at the
     /// first force evaluation.
     wall_offset: Vec<f64>,
+    /// Particle shifting after each step (None: off, as in SPHysics).
+    shift: Option<Shifting>,
 }
 
 /// The rough-channel model's per-pass parts: the roughness drag (a body force applied after
@@ -435,9 +438,15 @@ impl<const D: usize> Sim<D> {
         let dt0 = f64::from(d.dt);
         let mut g = State::<D>::gravity(f64::from(crate::gen::G));
         let mut walls = WallDensity::Continuity;
+        let mut shift = None;
         let rough = match d.rough_channel(&file)? {
             Some(r) => {
                 walls = WallDensity::from_code(r.wall_density);
+                shift = (r.shift_a > 0.0).then_some(Shifting {
+                    a: r.shift_a,
+                    max_dx: r.shift_cap,
+                    dx: d.dx,
+                });
                 // Gravity becomes the block's vector (tilted by the bed slope in a flume).
                 g[0] = r.gravity[0];
                 if D == 3 {
@@ -500,6 +509,7 @@ impl<const D: usize> Sim<D> {
             file,
             walls,
             wall_offset: Vec::new(),
+            shift,
         })
     }
 
@@ -569,9 +579,8 @@ impl<const D: usize> Sim<D> {
         Ok(())
     }
 
-    /// FORCES(): limits, neighbour lists, pair pass, `correct`.
-    fn forces(&mut self) -> Result<()> {
-        self.check_limits()?;
+    /// Rebuilds the neighbour lists if they are stale.
+    fn refresh_lists(&mut self) {
         let nb = self.s.nb;
         let active: Vec<bool> = self.s.iflag.iter().map(|&f| f == 1).collect();
         // Verlet-list reuse: rebuild when the active set changed or a particle moved more
@@ -587,6 +596,27 @@ impl<const D: usize> Sim<D> {
             self.nl_x0 = self.s.x.clone();
             self.nl_active = active;
         }
+    }
+
+    /// Particle shifting after a step of length `dt` ([`crate::solver::shifting`]); a no-op
+    /// when the case does not use it.
+    fn shift(&mut self, dt: f64) -> Result<()> {
+        let Some(sh) = self.shift else {
+            return Ok(());
+        };
+        self.check_limits()?;
+        self.refresh_lists();
+        let z = self.phys.shifts(&self.s, &self.nl, &self.per, &sh, dt);
+        shifting::apply(&mut self.s, &z);
+        let r = self.fluid();
+        self.eos.apply(&mut self.s, r);
+        Ok(())
+    }
+
+    /// FORCES(): limits, neighbour lists, pair pass, `correct`.
+    fn forces(&mut self) -> Result<()> {
+        self.check_limits()?;
+        self.refresh_lists();
         self.sync_walls();
         let (vd, pairs) = self.phys.forces(&mut self.s, &self.nl, &self.per);
         self.interactions += pairs;
@@ -1514,6 +1544,7 @@ fn run_dim<const D: usize>(mut d: Indat, opts: &RunOptions) -> Result<RunSummary
         let ipoute = (now - trec_ini) - outv * ngrab as f32 >= outv;
         let used = dt;
         let next = sim.step(f64::from(dt))?;
+        sim.shift(f64::from(used))?;
         sim.flume_accumulate(f64::from(used));
         steps += 1;
         itime += 1;
