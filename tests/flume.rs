@@ -365,11 +365,13 @@ fn every_shipped_flume_case_parses_and_the_coarse_ones_generate_their_documented
         n += 1;
     }
     assert_eq!(n, 12);
-    // Conditions 1 and 4 with Boundary Conditions 3 (the seventh and ninth sessions' runs):
-    // the same particles, the bed density by summation.
+    // Conditions 1 and 4 with Boundary Conditions 3 (the seventh and ninth sessions' runs),
+    // and condition 1 with it and particle shifting (the tenth): the same particles, the bed
+    // density by summation.
     for (name, np, nb) in [
         ("Flume1_coarse_bc3", 21_264, 5_328),
         ("Flume4_coarse_bc3", 29_304, 6_408),
+        ("Flume1_coarse_bc3_shift", 21_264, 5_328),
     ] {
         let c = sphysics::case::Case::read(&dir.join(format!("{name}.txt")), &opts).unwrap();
         assert!(c.warnings.is_empty());
@@ -381,6 +383,12 @@ fn every_shipped_flume_case_parses_and_the_coarse_ones_generate_their_documented
         );
         let r = g.indat.rough_channel(Path::new("INDAT")).unwrap().unwrap();
         assert_eq!(r.wall_density, 1, "{name}");
+        let shift = if name.ends_with("_shift") {
+            (2.0, 0.1)
+        } else {
+            (0.0, 0.0)
+        };
+        assert_eq!((r.shift_a, r.shift_cap), shift, "{name}");
     }
 }
 
