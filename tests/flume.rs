@@ -668,25 +668,23 @@ fn filter_answer_12_adds_shifting_which_spreads_a_disturbed_channel_and_keeps_it
     }
     let snap = sphysics::solver::run::stress_snapshot::<3>(&d, &dir, &p).unwrap();
     let mut s = snap.state;
-    let xs: Vec<f64> = (nb..s.len()).map(|a| s.x[a][0]).collect();
+    // The period as the solver takes it: the boundary particles' x range plus dx.
+    let xs: Vec<f64> = (0..nb).map(|a| s.x[a][0]).collect();
     let lx =
         xs.iter().fold(f64::MIN, |m, &x| m.max(x)) - xs.iter().fold(f64::MAX, |m, &x| m.min(x));
     let per = Periodic::<3> {
-        length: [(lx / dx).round() * dx + dx, 0.0, 0.0],
+        length: [lx + dx, 0.0, 0.0],
         min: [0.0; 3],
     };
     // The share of the fluid whose nearest fluid neighbour is closer than 0.6 dx, and the
-    // smallest such distance over dx.
+    // smallest such distance over dx: `stats`' pairing diagnostic on the state's positions.
     let paired = |s: &sphysics::solver::State<3>| -> (f64, f64) {
-        let near: Vec<f64> = (nb..s.len())
-            .map(|a| {
-                (nb..s.len())
-                    .filter(|&b| b != a)
-                    .map(|b| per.delta(&s.x[a], &s.x[b]).norm())
-                    .fold(f64::MAX, f64::min)
-                    / dx
-            })
-            .collect();
+        let mut q = p.clone();
+        for a in nb..s.len() {
+            (q.x[a], q.y[a], q.z[a]) = (s.x[a][0], s.x[a][1], s.x[a][2]);
+        }
+        let snap = sphysics::solver::run::stress_snapshot::<3>(&d, &dir, &q).unwrap();
+        let near: Vec<f64> = snap.nearest[nb..].iter().map(|r| r / dx).collect();
         let n = near.iter().filter(|&&r| r < 0.6).count();
         (
             n as f64 / near.len() as f64,

@@ -11,7 +11,8 @@
 //! its own across the shear (which would act as a momentum diffusivity of order A h |u|).
 //! Near a free surface, where the kernel sum is truncated (∇·r < D − 1/2), only the part of
 //! δr tangential to the surface is kept, the normal being −Σ V_b ∇_a W_ab (the plain
-//! concentration gradient, so the anti-pairing term still acts along the surface). |δr| is capped at `max_dx` · dx.
+//! concentration gradient, so the anti-pairing term still acts along the surface). |δr| is
+//! capped at `max_dx` · dx.
 //!
 //! All sums are in gather form over each particle's own list, so the result does not depend
 //! on the thread count. The boundary particles enter ∇C and ∇u (a wall is full of particles
@@ -29,7 +30,8 @@ pub const ANTI_PAIRING: f64 = 0.2;
 /// The shifting of a case: its coefficient and cap.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Shifting {
-    /// A in δr = −A h |u| dt ∇C (Lind et al. 2012 use 2; 0 = off).
+    /// A > 0 in δr = −A h |u| dt ∇C (Lind et al. 2012 use 2). A case without shifting has
+    /// no `Shifting` at all (INDAT's `shift_a` = 0).
     pub a: f64,
     /// Cap on |δr| per step, as a fraction of dx.
     pub max_dx: f64,
