@@ -366,15 +366,42 @@ fn every_shipped_flume_case_parses_and_the_coarse_ones_generate_their_documented
     }
     assert_eq!(n, 12);
     // Conditions 1 and 4 with Boundary Conditions 3 (the seventh and ninth sessions' runs),
-    // and condition 1 with it and particle shifting (the tenth): the same particles, the bed
-    // density by summation.
-    for (name, np, nb) in [
-        ("Flume1_coarse_bc3", 21_264, 5_328),
-        ("Flume4_coarse_bc3", 29_304, 6_408),
-        ("Flume1_coarse_bc3_shift", 21_264, 5_328),
+    // and every condition with it and particle shifting, with either SPS (the tenth and
+    // eleventh): the same particles, the bed density by summation.
+    let mut variants = vec![
+        ("Flume1_coarse_bc3".to_string(), 21_264, 5_328),
+        ("Flume4_coarse_bc3".to_string(), 29_304, 6_408),
+    ];
+    for (n, np, nb) in [
+        (1, 21_264, 5_328),
+        (2, 24_192, 5_724),
+        (3, 26_164, 6_014),
+        (4, 29_304, 6_408),
     ] {
+        for sps in ["", "_stockSPS"] {
+            variants.push((format!("Flume{n}_coarse{sps}_bc3_shift"), np, nb));
+        }
+    }
+    for (name, np, nb) in variants {
         let c = sphysics::case::Case::read(&dir.join(format!("{name}.txt")), &opts).unwrap();
         assert!(c.warnings.is_empty());
+        let stock = name.contains("_stockSPS");
+        assert_eq!(c.viscosity, if stock { 3 } else { 4 }, "{name}");
+        // The twins differ only in the viscosity answers (and what they imply).
+        let twin = name.replace("_stockSPS", "");
+        if stock {
+            let t = sphysics::case::Case::read(&dir.join(format!("{twin}.txt")), &opts).unwrap();
+            let key = |c: &sphysics::case::Case| {
+                (
+                    c.shifting,
+                    c.bc,
+                    c.wall_density,
+                    c.geometry.clone(),
+                    c.kernel,
+                )
+            };
+            assert_eq!(key(&t), key(&c), "{name}");
+        }
         let g = sphysics::gen::generate(&c).unwrap();
         assert_eq!(
             (g.indat.np, g.indat.nb, g.indat.i_bc),

@@ -2,11 +2,15 @@
 # One Table-1 condition of Gabreil et al. (2022) end to end: generate, run to t = 6 s,
 # post-process the 3–6 s window, for the mixing-length model and (coarse only) the stock SPS.
 #
-#   compat/flume/run_condition.sh N [coarse|paper] [RUNS_DIR]
+#   compat/flume/run_condition.sh N [coarse|paper] [RUNS_DIR] [VARIANT]
 #
-# N = 1..4. Results: RUNS_DIR/flumeN_RES/stats/summary.md (and the CSV/SVG beside it), and
-# RUNS_DIR/flumeN_RES_stockSPS/stats for the stock-SPS run. At the coarse dx a run takes about
-# 1.3-1.6 h on 2 cores; at the paper's dx about 100-300 h (see REPORT.md).
+# N = 1..4. VARIANT picks the case files' suffix: at the coarse dx the default `bc3_shift`
+# (Boundary Conditions 3 and particle shifting, the tenth session's remedy: the cases
+# FlumeN_coarse_bc3_shift.txt and FlumeN_coarse_stockSPS_bc3_shift.txt), `plain` for the
+# original FlumeN_coarse.txt and its stock twin; the paper's dx has only `plain`.
+# Results: RUNS_DIR/<case name in lower case>/stats/summary.md (and the CSV/SVG beside it) for
+# each case, the stock-SPS twin too at the coarse dx. At the coarse dx a run takes about
+# 1.5-2 h on 2 cores; at the paper's dx about 200 h (see REPORT.md).
 set -euo pipefail
 n=${1:?condition 1-4}
 res=${2:-coarse}
@@ -15,8 +19,10 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=${SPHYSICS:-$root/target/release/sphysics}
 [ -x "$bin" ] || (cd "$root" && cargo build --release)
 mkdir -p "$runs"
-variants=("Flume${n}_${res}")
-[ "$res" = coarse ] && variants+=("Flume${n}_${res}_stockSPS")
+variant=${4:-$([ "$res" = coarse ] && echo bc3_shift || echo plain)}
+tail=$([ "$variant" = plain ] && echo "" || echo "_$variant")
+variants=("Flume${n}_${res}${tail}")
+[ "$res" = coarse ] && variants+=("Flume${n}_${res}_stockSPS${tail}")
 for v in "${variants[@]}"; do
     dir="$runs/$(echo "$v" | tr '[:upper:]' '[:lower:]')"
     "$bin" case --dim 3 -o "$dir" "$root/legacy_inputs/flume/$v.txt" > "$dir.log"
