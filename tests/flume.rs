@@ -388,8 +388,8 @@ fn every_shipped_flume_case_parses_and_the_coarse_ones_generate_their_documented
         let stock = name.contains("_stockSPS");
         assert_eq!(c.viscosity, if stock { 3 } else { 4 }, "{name}");
         // The twins differ only in the viscosity answers (and what they imply).
-        let twin = name.replace("_stockSPS", "");
         if stock {
+            let twin = name.replace("_stockSPS", "");
             let t = sphysics::case::Case::read(&dir.join(format!("{twin}.txt")), &opts).unwrap();
             let key = |c: &sphysics::case::Case| {
                 (

@@ -20,9 +20,9 @@ bin=${SPHYSICS:-$root/target/release/sphysics}
 [ -x "$bin" ] || (cd "$root" && cargo build --release)
 mkdir -p "$runs"
 variant=${4:-$([ "$res" = coarse ] && echo bc3_shift || echo plain)}
-tail=$([ "$variant" = plain ] && echo "" || echo "_$variant")
-variants=("Flume${n}_${res}${tail}")
-[ "$res" = coarse ] && variants+=("Flume${n}_${res}_stockSPS${tail}")
+suffix=$([ "$variant" = plain ] && echo "" || echo "_$variant")
+variants=("Flume${n}_${res}${suffix}")
+[ "$res" = coarse ] && variants+=("Flume${n}_${res}_stockSPS${suffix}")
 for v in "${variants[@]}"; do
     dir="$runs/$(echo "$v" | tr '[:upper:]' '[:lower:]')"
     "$bin" case --dim 3 -o "$dir" "$root/legacy_inputs/flume/$v.txt" > "$dir.log"
