@@ -544,8 +544,14 @@ pub fn render(s: &Summary) -> String {
             if r.shift_a > 0.0 {
                 let _ = writeln!(
                     o,
-                    "  particle shifting: A = {}, cap {} dx per step",
-                    r.shift_a, r.shift_cap
+                    "  particle shifting: A = {}, cap {} dx per step, {} velocity correction",
+                    r.shift_a,
+                    r.shift_cap,
+                    if r.shift_correction == 1 {
+                        "momentum-conserving pair"
+                    } else {
+                        "first-order Taylor"
+                    }
                 );
             }
         }

@@ -58,11 +58,15 @@ fn legacy_indat_has_no_block_and_a_broken_block_is_located() {
     assert!((r.gravity[0].hypot(r.gravity[2]) - 9.81f32 as f64).abs() < 1e-6);
     assert!((r.k - (1.0 + (1.0 - 2.0 * 0.044 / r.width).sqrt())).abs() < 1e-12);
     assert_eq!((r.h_d, r.c_d, r.sampling), (0.008, 0.45, 1));
-    // Blocks written before the shifting records (two fewer) and before `wall_density`
-    // (three fewer) still read, as no shifting and the SPHysics continuity; a 20th record of
-    // 1 is the summation (Boundary Conditions answer 3).
-    assert_eq!((r.wall_density, r.shift_a, r.shift_cap), (0, 0.0, 0.0));
-    for drop in [2, 3] {
+    // Blocks written before `shift_correction` (one fewer), before the shifting records (three
+    // fewer) and before `wall_density` (four fewer) still read, as the Taylor correction, no
+    // shifting and the SPHysics continuity; a 20th record of 1 is the summation (Boundary
+    // Conditions answer 3).
+    assert_eq!(
+        (r.wall_density, r.shift_a, r.shift_cap, r.shift_correction),
+        (0, 0.0, 0.0, 0)
+    );
+    for drop in [1, 3, 4] {
         let old = lines[..lines.len() - drop].join("\n") + "\n";
         let o = Indat::parse(Path::new("INDAT"), &old).unwrap();
         assert_eq!(
@@ -71,25 +75,33 @@ fn legacy_indat_has_no_block_and_a_broken_block_is_located() {
             "{drop}"
         );
     }
-    let one = lines[..lines.len() - 1].join("\n") + "\n";
-    let e = Indat::parse(Path::new("INDAT"), &one)
+    let two = lines[..lines.len() - 2].join("\n") + "\n";
+    let e = Indat::parse(Path::new("INDAT"), &two)
         .unwrap_err()
         .to_string();
     assert!(e.contains("records in the block"), "{e}");
     let mut l2: Vec<String> = text.lines().map(str::to_string).collect();
-    let last = l2.len() - 3;
+    let last = l2.len() - 4;
     l2[last] = l2[last].replacen("0.0000000000000000", "1.0000000000000000", 1);
     let n = Indat::parse(Path::new("INDAT"), &(l2.join("\n") + "\n")).unwrap();
     let rn = n.rough_channel(Path::new("INDAT")).unwrap().unwrap();
     assert_eq!(rn.wall_density, 1);
     // A shifting coefficient with a cap of 0 is refused, naming the record.
     let mut l3: Vec<String> = text.lines().map(str::to_string).collect();
-    let a = l3.len() - 2;
+    let a = l3.len() - 3;
     l3[a] = l3[a].replacen("0.0000000000000000", "2.0000000000000000", 1);
     let e = Indat::parse(Path::new("INDAT"), &(l3.join("\n") + "\n"))
         .unwrap_err()
         .to_string();
     assert!(e.contains("shift_cap") && e.contains("0 < cap"), "{e}");
+    // A correction code other than 0 or 1 is refused, naming the record.
+    let mut l4: Vec<String> = text.lines().map(str::to_string).collect();
+    let c = l4.len() - 1;
+    l4[c] = l4[c].replacen("0.0000000000000000", "2.0000000000000000", 1);
+    let e = Indat::parse(Path::new("INDAT"), &(l4.join("\n") + "\n"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("shift_correction") && e.contains("0..1"), "{e}");
     let _ = std::fs::remove_dir_all(dir);
 }
 
@@ -636,12 +648,17 @@ fn force_across_a_horizontal_cut_is_a_stress_and_its_pressure_part_vanishes_on_t
 /// `CASE` with the Wendland kernel and the density filter answer 12 (MLS with particle
 /// shifting) and its answer.
 fn shifting_variant(tag: &str) -> std::path::PathBuf {
+    shifting_variant_code(tag, 12)
+}
+
+/// [`shifting_variant`] with density filter answer `code` (10–12 or 20–22).
+fn shifting_variant_code(tag: &str, code: i32) -> std::path::PathBuf {
     let text = std::fs::read_to_string(CASE).unwrap();
     let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
     assert!(lines[1].contains("Kernel"));
     lines[1] = "5                    Kernel: 5=Wendland (as the shipped coarse cases)".into();
     assert!(lines[3].contains("Density Filter"));
-    lines[3] = "12                   Density Filter: 12 = MLS with particle shifting".into();
+    lines[3] = format!("{code}                   Density Filter: MLS with particle shifting");
     lines.insert(
         5,
         "2,0.1                Particle shifting: A, cap (fraction of dx)".into(),
@@ -667,7 +684,11 @@ fn filter_answer_12_adds_shifting_which_spreads_a_disturbed_channel_and_keeps_it
     assert_eq!(c.ndt_filter_perform, 30);
     assert_eq!(
         c.shifting,
-        Some(sphysics::case::ShiftSpec { a: 2.0, cap: 0.1 })
+        Some(sphysics::case::ShiftSpec {
+            a: 2.0,
+            cap: 0.1,
+            correction: 0
+        })
     );
     let (g, dir) = common::generate_into(&case, Dim::Three, "flume_shift");
     let _ = std::fs::remove_file(&case);
@@ -725,6 +746,7 @@ fn filter_answer_12_adds_shifting_which_spreads_a_disturbed_channel_and_keeps_it
         a: r.shift_a,
         max_dx: r.shift_cap,
         dx,
+        correction: r.shift_correction(),
     };
     let active = vec![true; s.len()];
     let (mut moved_max, mut top_max) = (0.0f64, f64::MIN);
@@ -752,5 +774,93 @@ fn filter_answer_12_adds_shifting_which_spreads_a_disturbed_channel_and_keeps_it
     assert!(moved_max <= 0.1 * dx * (1.0 + 1e-12), "cap: {moved_max}");
     // The free surface stays where it was (its normal part of each shift is removed).
     assert!(top_max < ztop + 0.25 * dx, "top {top_max} vs {ztop}");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn filter_answer_22_selects_the_momentum_conserving_shift_correction() {
+    use sphysics::solver::kernel::{Kernel, Wendland};
+    use sphysics::solver::neighbours::{self, Periodic};
+    use sphysics::solver::shifting::{shifts, Correction, Shifting};
+    let case = shifting_variant_code("flume_shift22", 22);
+    let opts = sphysics::case::parse::ParseOptions {
+        dim: Dim::Three,
+        ..Default::default()
+    };
+    let c = sphysics::case::Case::read(&case, &opts).unwrap();
+    assert_eq!(c.density_filter, 2);
+    assert_eq!(
+        c.shifting.map(|s| (s.a, s.cap, s.correction)),
+        Some((2.0, 0.1, 1))
+    );
+    let (g, dir) = common::generate_into(&case, Dim::Three, "flume_shift22");
+    let _ = std::fs::remove_file(&case);
+    let d = Indat::read(&dir.join("INDAT")).unwrap();
+    let r = d.rough_channel(&dir.join("INDAT")).unwrap().unwrap();
+    assert_eq!(r.shift_correction, 1);
+    assert_eq!(r.shift_correction(), Correction::Pairwise);
+    // On the generated channel, jittered, in the solver's periodic lists: the fluid's momentum
+    // does not change, while the Taylor form's change is of the order of the increments
+    // themselves — mostly the exchange with the wall neighbours (recomputed here pair by pair).
+    let dx = d.dx;
+    let nb = d.nb as usize;
+    let mut p = g.particles.clone();
+    for a in nb..p.len() {
+        let t = ((a * 7) as f64 * 12.9898).sin() * 43758.5453;
+        let j = 0.4 * dx * (t - t.floor() - 0.5);
+        p.x[a] += j;
+        p.y[a] -= 0.5 * j;
+    }
+    let snap = sphysics::solver::run::stress_snapshot::<3>(&d, &dir, &p).unwrap();
+    let s = snap.state;
+    let xs: Vec<f64> = (0..nb).map(|a| s.x[a][0]).collect();
+    let lx =
+        xs.iter().fold(f64::MIN, |m, &x| m.max(x)) - xs.iter().fold(f64::MAX, |m, &x| m.min(x));
+    let per = Periodic::<3> {
+        length: [lx + dx, 0.0, 0.0],
+        min: [0.0; 3],
+    };
+    let h = f64::from(d.h);
+    let k = Wendland::new(h, 3);
+    let active = vec![true; s.len()];
+    let nl = neighbours::build(&s.x, &active, 2.0 * h, &per, nb);
+    let run = |correction| {
+        let sh = Shifting {
+            a: r.shift_a,
+            max_dx: r.shift_cap,
+            dx,
+            correction,
+        };
+        shifts(&s, &nl, &k, &per, &sh, 5e-4)
+    };
+    let (zt, zp) = (run(Correction::Taylor), run(Correction::Pairwise));
+    let momentum = |z: &[sphysics::solver::shifting::Shift<3>]| {
+        let mut sum = nalgebra::Vector3::zeros();
+        let mut mag = 0.0;
+        for (m, z) in s.m.iter().zip(z).skip(nb) {
+            sum += *m * z.du;
+            mag += *m * z.du.norm();
+        }
+        (sum, mag)
+    };
+    let (pt, mt) = momentum(&zt);
+    let (pp, mp) = momentum(&zp);
+    let mut wall = nalgebra::Vector3::zeros();
+    for (a, za) in zt.iter().enumerate().skip(nb) {
+        nl.each_within(a, &s.x, &per, k.support2(), 0, |b, dd, r2| {
+            if b < nb {
+                let (_, f) = k.wf(r2.sqrt());
+                wall += s.m[a] * s.vol[b] * f * dd.dot(&za.dr) * (s.v[b] - s.v[a]);
+            }
+        });
+    }
+    eprintln!("Taylor {pt:?} / {mt}, pairwise {pp:?} / {mp}, wall {wall:?}");
+    assert!(mp > 0.2 * mt && mp < 5.0 * mt, "{mp} vs {mt}");
+    assert!(pp.norm() < 1e-12 * mp, "pairwise {pp:?} / {mp}");
+    assert!(pt.norm() > 0.1 * mt, "Taylor {pt:?} / {mt}");
+    assert!(
+        wall.norm() > 0.5 * pt.norm() && wall.norm() < 1.5 * pt.norm(),
+        "wall part {wall:?} of the Taylor change {pt:?}"
+    );
     let _ = std::fs::remove_dir_all(dir);
 }

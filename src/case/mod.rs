@@ -34,8 +34,8 @@ pub struct Case {
     /// Filter cadence (0 when no filter). SPHysics: `ndt_FilterPerform`.
     pub ndt_filter_perform: i32,
     /// Particle shifting after each step ([`crate::solver::shifting`]): the answer
-    /// `density_filter` + 10 of a 3D rough flume, then its coefficients. No SPHysics
-    /// equivalent.
+    /// `density_filter` + 10 (Taylor velocity correction) or + 20 (momentum-conserving pair
+    /// correction) of a 3D rough flume, then its coefficients. No SPHysics equivalent.
     pub shifting: Option<ShiftSpec>,
     /// 0 none, 1 KC, 2 KGC. SPHysics: `i_kernelcorrection`.
     pub kernel_correction: i32,
@@ -153,6 +153,9 @@ pub struct ShiftSpec {
     pub a: f64,
     /// Cap on one step's |δr|, as a fraction of dx.
     pub cap: f64,
+    /// Velocity correction: 0 first-order Taylor (filter answer + 10), 1 the
+    /// momentum-conserving pair exchange (+ 20); INDAT's `shift_correction`.
+    pub correction: i32,
 }
 
 /// The mixing-length SPS answers (`viscosity` = 4): ROUGH_CHANNEL_MODEL.md §3.2.

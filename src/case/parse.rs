@@ -167,8 +167,9 @@ const ALGORITHMS: &[i32] = &[1, 2, 3, 4];
 /// `i_densityFilter`.
 const FILTERS: &[i32] = &[0, 1, 2];
 /// `i_densityFilter` in 3D: 10, 11, 12 (the filter 0, 1, 2 with particle shifting after each
-/// step, rough flume only) are ours; the case stores the filter with [`Case::shifting`].
-const FILTERS_3D: &[i32] = &[0, 1, 2, 10, 11, 12];
+/// step, rough flume only) and 20, 21, 22 (the same with the momentum-conserving velocity
+/// correction) are ours; the case stores the filter with [`Case::shifting`].
+const FILTERS_3D: &[i32] = &[0, 1, 2, 10, 11, 12, 20, 21, 22];
 /// `i_kernelcorrection`.
 const CORRECTIONS: &[i32] = &[0, 1, 2];
 /// `i_viscos` (4, the mixing-length SPS, is ours).
@@ -216,7 +217,8 @@ const Q_ALGORITHM: &str =
 const Q_VERLET: &str = "ndt_VerletPerform (Verlet: steps between Euler steps)";
 const Q_FILTER: &str = "Density filter (0 None, 1 Shepard, 2 MLS)";
 const Q_FILTER_3D: &str = "Density filter (0 None, 1 Shepard, 2 MLS; + 10: with particle \
-                           shifting, rough flume only)";
+                           shifting, + 20: shifting with the momentum-conserving velocity \
+                           correction; rough flume only)";
 const Q_SHIFTING: &str = "Particle shifting: coefficient A (Lind et al. 2012: 2), cap per step \
                           (fraction of dx)";
 const Q_FILTER_NDT: &str = "ndt_FilterPerform (steps between density filter applications)";
@@ -797,8 +799,11 @@ impl<'o> Parser<'o> {
             return Err(Error::parse(
                 Location::new(self.rd.file(), self.line_of("density_filter")),
                 Q_FILTER_3D,
-                "0, 1 or 2 (10-12, particle shifting, needs the rough flume: geometry 4)",
-                format!("{} with geometry {geometry}", c.density_filter + 10),
+                "0, 1 or 2 (10-12 and 20-22, particle shifting, need the rough flume: geometry 4)",
+                format!(
+                    "{} with geometry {geometry}",
+                    c.density_filter + 10 * (c.shifting.map_or(0, |s| s.correction) + 1)
+                ),
             ));
         }
         if c.wall_density == 1 && geometry != 4 {
@@ -847,12 +852,16 @@ impl<'o> Parser<'o> {
         let filters = if self.three() { FILTERS_3D } else { FILTERS };
         c.density_filter = self.code("density_filter", filters, "filter")?.value;
         let shifting = c.density_filter >= 10;
+        let correction = c.density_filter / 10 - 1;
         c.density_filter %= 10;
         if c.density_filter > 0 {
             c.ndt_filter_perform = self.int("ndt_filter_perform")?.value;
         }
         if shifting {
-            c.shifting = Some(self.shifting()?);
+            c.shifting = Some(super::ShiftSpec {
+                correction,
+                ..self.shifting()?
+            });
         }
         c.kernel_correction = self
             .code("kernel_correction", CORRECTIONS, "kernel correction")?
@@ -898,7 +907,11 @@ impl<'o> Parser<'o> {
                 cap.to_string(),
             ));
         }
-        Ok(super::ShiftSpec { a: coef, cap })
+        Ok(super::ShiftSpec {
+            a: coef,
+            cap,
+            correction: 0,
+        })
     }
 
     /// mixing (viscosity 4 only): distribution and κ.

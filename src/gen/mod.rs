@@ -799,6 +799,7 @@ pub fn rough_channel(case: &Case) -> Option<RoughChannel> {
                 wall_density: case.wall_density,
                 shift_a: case.shifting.map_or(0.0, |s| s.a),
                 shift_cap: case.shifting.map_or(0.0, |s| s.cap),
+                shift_correction: case.shifting.map_or(0, |s| s.correction),
             })
         }
         _ if mixing > 0 => Some(RoughChannel {

@@ -257,17 +257,23 @@ pub struct RoughChannel {
     pub shift_a: f64,
     /// Cap on one step's shift, as a fraction of dx (0 when shifting is off).
     pub shift_cap: f64,
+    /// The shifted particles' velocity correction: 0 first-order Taylor, 1 the
+    /// momentum-conserving pair exchange ([`crate::solver::shifting::Correction`]). Blocks
+    /// written before it existed (18 to 21 records after the tag) read as 0.
+    pub shift_correction: i32,
 }
 
 impl RoughChannel {
     /// Number of records in the block, the tag included.
-    pub const RECORDS: usize = 22;
+    pub const RECORDS: usize = 23;
     /// Number of records in a block written before `wall_density` existed.
     pub const RECORDS_V1: usize = 19;
     /// Number of records in a block written before the shifting records existed.
     pub const RECORDS_V2: usize = 20;
+    /// Number of records in a block written before `shift_correction` existed.
+    pub const RECORDS_V3: usize = 22;
     /// Record names, in file order after the tag.
-    pub const NAMES: [&'static str; 21] = [
+    pub const NAMES: [&'static str; 22] = [
         "gx",
         "gy",
         "gz",
@@ -289,6 +295,7 @@ impl RoughChannel {
         "wall_density",
         "shift_a",
         "shift_cap",
+        "shift_correction",
     ];
 
     fn values(&self) -> [f64; Self::RECORDS] {
@@ -316,6 +323,7 @@ impl RoughChannel {
             f64::from(self.wall_density),
             self.shift_a,
             self.shift_cap,
+            f64::from(self.shift_correction),
         ]
     }
 
@@ -338,6 +346,12 @@ impl RoughChannel {
     /// τ_b = ρ0 g (H − h_d) S0, the bed-shear scale (Pa).
     pub fn tau_b(&self, rho0: f64) -> f64 {
         rho0 * self.g() * (self.depth - self.h_d) * self.slope
+    }
+
+    /// The velocity correction `shift_correction` selects (0, the Taylor form, for any code the
+    /// reader did not accept).
+    pub fn shift_correction(&self) -> crate::solver::shifting::Correction {
+        crate::solver::shifting::Correction::from_code(self.shift_correction).unwrap_or_default()
     }
 
     /// |g| (m/s²).
@@ -389,6 +403,7 @@ impl Indat {
         }
         if ![
             RoughChannel::RECORDS,
+            RoughChannel::RECORDS_V3,
             RoughChannel::RECORDS_V2,
             RoughChannel::RECORDS_V1,
         ]
@@ -398,9 +413,10 @@ impl Indat {
             return Err(bad(
                 k.min(RoughChannel::RECORDS - 1),
                 format!(
-                    "{} (or, written before shifting, {}; before wall_density, {}) records in \
-                     the block",
+                    "{} (or, written before shift_correction, {}; before shifting, {}; before \
+                     wall_density, {}) records in the block",
                     RoughChannel::RECORDS,
+                    RoughChannel::RECORDS_V3,
                     RoughChannel::RECORDS_V2,
                     RoughChannel::RECORDS_V1
                 ),
@@ -439,6 +455,7 @@ impl Indat {
             wall_density: if v.len() > 19 { int(19, 0..=1)? } else { 0 },
             shift_a: v.get(20).copied().unwrap_or(0.0),
             shift_cap: v.get(21).copied().unwrap_or(0.0),
+            shift_correction: if v.len() > 22 { int(22, 0..=1)? } else { 0 },
         };
         for (k, x) in v.iter().enumerate() {
             if !x.is_finite() {

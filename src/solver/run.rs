@@ -446,6 +446,7 @@ impl<const D: usize> Sim<D> {
                     a: r.shift_a,
                     max_dx: r.shift_cap,
                     dx: d.dx,
+                    correction: r.shift_correction(),
                 });
                 // Gravity becomes the block's vector (tilted by the bed slope in a flume).
                 g[0] = r.gravity[0];

@@ -9,6 +9,17 @@
 //! velocity and density move with it to first order, u_a += (∇u)_a δr_a and ρ_a += ∇ρ_a · δr_a,
 //! so that a shifted particle takes the flow's velocity at its new place instead of carrying
 //! its own across the shear (which would act as a momentum diffusivity of order A h |u|).
+//! That first-order correction ([`Correction::Taylor`]) does not conserve momentum: the
+//! velocity a shifted particle gains is nobody's loss. [`Correction::Pairwise`] writes it as an
+//! exchange between pairs instead,
+//!
+//! m_a δu_a = Σ_b ½ (m_a V_b + m_b V_a) (u_b − u_a) ∇_a W_ab · (δr_a − δr_b),
+//!
+//! over the fluid neighbours b only: antisymmetric in (a, b), so shifting leaves the fluid's
+//! momentum unchanged to round-off. A particle shifted alone gets about the Taylor increment and
+//! the neighbours it moved towards give it up. The walls take no part (the Taylor form's wall
+//! terms slow a particle shifted towards a wall at rest, a wall friction that no force
+//! diagnostic sees: on a jittered coarse flume most of the Taylor form's momentum change).
 //! Near a free surface, where the kernel sum is truncated (∇·r < D − 1/2), only the part of
 //! δr tangential to the surface is kept, the normal being −Σ V_b ∇_a W_ab (the plain
 //! concentration gradient, so the anti-pairing term still acts along the surface). |δr| is
@@ -37,6 +48,33 @@ pub struct Shifting {
     pub max_dx: f64,
     /// Lattice spacing dx (m): W(dx) of the anti-pairing term, and the cap's unit.
     pub dx: f64,
+    /// How a shifted particle's velocity follows it.
+    pub correction: Correction,
+}
+
+/// How the velocity of a shifted particle is corrected (a per-step choice, matched once per
+/// step). Not in SPHysics.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Correction {
+    /// u_a += (∇u)_a δr_a: first order, not momentum-conserving (density filter answers
+    /// 10–12; INDAT `shift_correction` 0).
+    #[default]
+    Taylor,
+    /// The antisymmetric exchange between fluid pairs of the module notes: the fluid's
+    /// momentum is unchanged (answers 20–22; `shift_correction` 1).
+    Pairwise,
+}
+
+impl Correction {
+    /// The correction of INDAT's `shift_correction` code (0 Taylor, 1 pairwise), `None` for
+    /// any other code.
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(Self::Taylor),
+            1 => Some(Self::Pairwise),
+            _ => None,
+        }
+    }
 }
 
 /// One particle's shift: position, velocity and density increments.
@@ -76,7 +114,8 @@ pub fn shifts<K: Kernel, const D: usize>(
     let cap = sh.max_dx * sh.dx;
     let coef = sh.a * k.h() * dt;
     let surface = D as f64 - 0.5;
-    (0..s.len())
+    let taylor = sh.correction == Correction::Taylor;
+    let mut z: Vec<Shift<D>> = (0..s.len())
         .into_par_iter()
         .map(|a| {
             if a < s.nb || s.iflag[a] == 0 {
@@ -95,7 +134,9 @@ pub fn shifts<K: Kernel, const D: usize>(
                 gc += vb * (1.0 + ANTI_PAIRING * q * q * q * q) * g;
                 normal -= vb * g;
                 div_r -= vb * f * r2;
-                gu += vb * (s.v[b] - s.v[a]) * g.transpose();
+                if taylor {
+                    gu += vb * (s.v[b] - s.v[a]) * g.transpose();
+                }
                 if b >= s.nb {
                     grho += vb * (s.rho[b] - s.rho[a]) * g;
                 }
@@ -118,7 +159,30 @@ pub fn shifts<K: Kernel, const D: usize>(
                 div_r,
             }
         })
-        .collect()
+        .collect();
+    if !taylor {
+        let du: Vec<SVector<f64, D>> = (0..s.len())
+            .into_par_iter()
+            .map(|a| {
+                let mut du = SVector::<f64, D>::zeros();
+                if a < s.nb || s.iflag[a] == 0 {
+                    return du;
+                }
+                let (ma, va) = (s.m[a], s.vol[a]);
+                nl.each_within(a, &s.x, per, k.support2(), s.nb, |b, d, r2| {
+                    let (_, f) = k.wf(r2.sqrt());
+                    let rel = z[a].dr - z[b].dr;
+                    let w = 0.5 * (ma * s.vol[b] + s.m[b] * va) * f * d.dot(&rel);
+                    du += w * (s.v[b] - s.v[a]);
+                });
+                du / ma
+            })
+            .collect();
+        for (z, du) in z.iter_mut().zip(du) {
+            z.du = du;
+        }
+    }
+    z
 }
 
 /// Applies the shifts: positions, velocities and densities (the caller updates P and c).
@@ -161,6 +225,10 @@ mod tests {
     }
 
     fn run(s: &State<3>, dx: f64) -> Vec<Shift<3>> {
+        run_with(s, dx, Correction::Taylor)
+    }
+
+    fn run_with(s: &State<3>, dx: f64, correction: Correction) -> Vec<Shift<3>> {
         let h = 1.5 * dx;
         let k = Wendland::new(h, 3);
         let per = Periodic::none();
@@ -170,6 +238,7 @@ mod tests {
             a: 2.0,
             max_dx: 0.1,
             dx,
+            correction,
         };
         shifts(s, &nl, &k, &per, &sh, 1e-4)
     }
@@ -242,5 +311,92 @@ mod tests {
         let z = run(&s, dx);
         assert!(z.iter().all(|z| z.dr.norm() <= 0.1 * dx * (1.0 + 1e-12)));
         assert!((z[centre].dr.norm() - 0.1 * dx).abs() < 1e-12 * dx);
+    }
+
+    /// A disordered lattice in shear, u = (0.3 + G z + small noise): the fluid's momentum
+    /// change Σ m δu, relative to Σ m |δu|.
+    fn momentum_change(correction: Correction) -> (f64, Vec<Shift<3>>, State<3>) {
+        let dx = 0.01;
+        let n = 9;
+        let mut s = lattice(n, dx, [0.0; 3], 0, [0.0; 3]);
+        // Deterministic pseudo-random offsets up to 0.25 dx and velocity noise.
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        };
+        for a in 0..s.len() {
+            let off = SVector::<f64, 3>::new(rnd(), rnd(), rnd()) * 0.5 * dx;
+            s.x[a] += off;
+            s.v[a] =
+                SVector::<f64, 3>::new(0.3 + 3.0 * s.x[a][2] + 0.05 * rnd(), 0.02 * rnd(), 0.0);
+        }
+        let z = run_with(&s, dx, correction);
+        let mut sum = SVector::<f64, 3>::zeros();
+        let mut mag = 0.0;
+        for (a, z) in z.iter().enumerate() {
+            sum += s.m[a] * z.du;
+            mag += s.m[a] * z.du.norm();
+        }
+        (sum.norm() / mag, z, s)
+    }
+
+    #[test]
+    fn the_pairwise_correction_conserves_momentum_and_the_taylor_one_does_not() {
+        let (taylor, zt, _) = momentum_change(Correction::Taylor);
+        let (pairwise, zp, s) = momentum_change(Correction::Pairwise);
+        eprintln!("relative momentum change: Taylor {taylor}, pairwise {pairwise}");
+        assert!(taylor > 1e-3, "Taylor relative momentum change {taylor}");
+        assert!(
+            pairwise < 1e-12,
+            "pairwise relative momentum change {pairwise}"
+        );
+        // Same shifts, same densities; only the velocity increments differ.
+        for (a, b) in zt.iter().zip(&zp) {
+            assert_eq!((a.dr, a.drho), (b.dr, b.drho));
+        }
+        // And the pairwise increments are of the Taylor ones' size, not zero.
+        let norm = |z: &[Shift<3>]| z.iter().map(|z| z.du.norm()).sum::<f64>();
+        let ratio = norm(&zp) / norm(&zt);
+        assert!(ratio > 0.3 && ratio < 3.0, "{ratio}");
+        assert_eq!(s.nb, 0);
+    }
+
+    #[test]
+    fn a_lone_shift_gets_the_taylor_increment_from_the_pairwise_form() {
+        // On an ordered lattice in shear one displaced particle shifts (its neighbours barely):
+        // its pairwise increment is the Taylor one, and its neighbours give the momentum up.
+        let dx = 0.01;
+        let n = 9;
+        let centre = (4 * n + 4) * n + 4;
+        let mut s = lattice(n, dx, [0.0; 3], centre, [0.0, 0.0, 0.2 * dx]);
+        for a in 0..s.len() {
+            s.v[a] = SVector::<f64, 3>::new(0.3 + 3.0 * s.x[a][2], 0.0, 0.0);
+        }
+        let zt = run_with(&s, dx, Correction::Taylor);
+        let zp = run_with(&s, dx, Correction::Pairwise);
+        let (t, p) = (zt[centre].du[0], zp[centre].du[0]);
+        eprintln!("lone shift: Taylor {t}, pairwise {p}");
+        assert!(
+            t < 0.0 && (p - t).abs() < 0.25 * t.abs(),
+            "pairwise {p} vs Taylor {t}"
+        );
+        let others: f64 = (0..s.len())
+            .filter(|&a| a != centre)
+            .map(|a| s.m[a] * zp[a].du[0])
+            .sum();
+        assert!(
+            (others + s.m[centre] * p).abs() < 1e-12 * s.m[centre] * p.abs(),
+            "{others}"
+        );
+    }
+
+    #[test]
+    fn shift_correction_codes() {
+        assert_eq!(Correction::from_code(0), Some(Correction::Taylor));
+        assert_eq!(Correction::from_code(1), Some(Correction::Pairwise));
+        assert_eq!(Correction::from_code(2), None);
     }
 }
