@@ -11,6 +11,10 @@
 # Results: RUNS_DIR/<case name in lower case>/stats/summary.md (and the CSV/SVG beside it) for
 # each case, the stock-SPS twin too at the coarse dx. At the coarse dx a run takes about
 # 1.5-2 h on 2 cores; at the paper's dx about 200 h (see REPORT.md).
+#
+# CD=0.53 compat/flume/run_condition.sh N ... runs the cases with the drag coefficient C_d
+# replaced (the shipped cases have 0.45; REPORT.md "C_d calibration"): the edited case is
+# written beside the run as <case>_cd<CD>.txt and the run goes to <case>_cd<CD>/.
 set -euo pipefail
 n=${1:?condition 1-4}
 res=${2:-coarse}
@@ -24,7 +28,15 @@ suffix=$([ "$variant" = plain ] && echo "" || echo "_$variant")
 variants=("Flume${n}_${res}${suffix}")
 [ "$res" = coarse ] && variants+=("Flume${n}_${res}_stockSPS${suffix}")
 for v in "${variants[@]}"; do
+    case_file="$root/legacy_inputs/flume/$v.txt"
+    if [ -n "${CD:-}" ]; then
+        v="${v}_cd$CD"
+        grep -q "Flume: Cd" "$case_file" || { echo "no C_d line in $case_file" >&2; exit 1; }
+        sed -E "s/^[^,[:space:]]+(,[^[:space:]]*[[:space:]]+Flume: Cd)/$CD\1/" "$case_file" \
+            > "$runs/$v.txt"
+        case_file="$runs/$v.txt"
+    fi
     dir="$runs/$(echo "$v" | tr '[:upper:]' '[:lower:]')"
-    "$bin" case --dim 3 -o "$dir" "$root/legacy_inputs/flume/$v.txt" > "$dir.log"
+    "$bin" case --dim 3 -o "$dir" "$case_file" > "$dir.log"
     "$bin" stats "$dir" --from 3 --to 6 | tee "$dir.summary.md"
 done
