@@ -547,10 +547,9 @@ pub fn render(s: &Summary) -> String {
                     "  particle shifting: A = {}, cap {} dx per step, {} velocity correction",
                     r.shift_a,
                     r.shift_cap,
-                    if r.shift_correction == 1 {
-                        "momentum-conserving pair"
-                    } else {
-                        "first-order Taylor"
+                    match r.shift_correction() {
+                        crate::solver::shifting::Correction::Pairwise => "momentum-conserving pair",
+                        crate::solver::shifting::Correction::Taylor => "first-order Taylor",
                     }
                 );
             }

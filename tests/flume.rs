@@ -80,25 +80,23 @@ fn legacy_indat_has_no_block_and_a_broken_block_is_located() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("records in the block"), "{e}");
-    let mut l2: Vec<String> = text.lines().map(str::to_string).collect();
-    let last = l2.len() - 4;
-    l2[last] = l2[last].replacen("0.0000000000000000", "1.0000000000000000", 1);
-    let n = Indat::parse(Path::new("INDAT"), &(l2.join("\n") + "\n")).unwrap();
+    // The INDAT text with the block's record `from_end` places before the last set to `value`.
+    let edited = |from_end: usize, value: &str| -> String {
+        let mut l: Vec<String> = text.lines().map(str::to_string).collect();
+        let k = l.len() - 1 - from_end;
+        l[k] = l[k].replacen("0.0000000000000000", value, 1);
+        l.join("\n") + "\n"
+    };
+    let n = Indat::parse(Path::new("INDAT"), &edited(3, "1.0000000000000000")).unwrap();
     let rn = n.rough_channel(Path::new("INDAT")).unwrap().unwrap();
     assert_eq!(rn.wall_density, 1);
     // A shifting coefficient with a cap of 0 is refused, naming the record.
-    let mut l3: Vec<String> = text.lines().map(str::to_string).collect();
-    let a = l3.len() - 3;
-    l3[a] = l3[a].replacen("0.0000000000000000", "2.0000000000000000", 1);
-    let e = Indat::parse(Path::new("INDAT"), &(l3.join("\n") + "\n"))
+    let e = Indat::parse(Path::new("INDAT"), &edited(2, "2.0000000000000000"))
         .unwrap_err()
         .to_string();
     assert!(e.contains("shift_cap") && e.contains("0 < cap"), "{e}");
     // A correction code other than 0 or 1 is refused, naming the record.
-    let mut l4: Vec<String> = text.lines().map(str::to_string).collect();
-    let c = l4.len() - 1;
-    l4[c] = l4[c].replacen("0.0000000000000000", "2.0000000000000000", 1);
-    let e = Indat::parse(Path::new("INDAT"), &(l4.join("\n") + "\n"))
+    let e = Indat::parse(Path::new("INDAT"), &edited(0, "2.0000000000000000"))
         .unwrap_err()
         .to_string();
     assert!(e.contains("shift_correction") && e.contains("0..1"), "{e}");

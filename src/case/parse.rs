@@ -858,10 +858,7 @@ impl<'o> Parser<'o> {
             c.ndt_filter_perform = self.int("ndt_filter_perform")?.value;
         }
         if shifting {
-            c.shifting = Some(super::ShiftSpec {
-                correction,
-                ..self.shifting()?
-            });
+            c.shifting = Some(self.shifting(correction)?);
         }
         c.kernel_correction = self
             .code("kernel_correction", CORRECTIONS, "kernel correction")?
@@ -887,8 +884,9 @@ impl<'o> Parser<'o> {
         Ok(())
     }
 
-    /// shifting (density filter answer + 10 only): A and the cap.
-    fn shifting(&mut self) -> Result<super::ShiftSpec> {
+    /// shifting (density filter answer + 10 or + 20 only): A and the cap; `correction` is the
+    /// answer's (0 for + 10, 1 for + 20).
+    fn shifting(&mut self, correction: i32) -> Result<super::ShiftSpec> {
         let a = self.ask("shifting", &[("A", Kind::Real), ("cap", Kind::Real)])?;
         let (coef, cap) = (a.real(0), a.real(1));
         if !(coef > 0.0 && coef.is_finite()) {
@@ -910,7 +908,7 @@ impl<'o> Parser<'o> {
         Ok(super::ShiftSpec {
             a: coef,
             cap,
-            correction: 0,
+            correction,
         })
     }
 

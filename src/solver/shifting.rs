@@ -280,17 +280,24 @@ mod tests {
         assert!(z[top].dr[2].abs() < 1e-12 * dx, "{:?}", z[top].dr);
     }
 
+    /// The 9³ lattice of spacing `dx` in the shear u = (0.3 + g z, 0, 0), its centre particle
+    /// raised by 0.2 dx; returns the state and the centre's index.
+    fn sheared(dx: f64, g: f64) -> (State<3>, usize) {
+        let n = 9;
+        let centre = (4 * n + 4) * n + 4;
+        let mut s = lattice(n, dx, [0.0; 3], centre, [0.0, 0.0, 0.2 * dx]);
+        for a in 0..s.len() {
+            s.v[a] = SVector::<f64, 3>::new(0.3 + g * s.x[a][2], 0.0, 0.0);
+        }
+        (s, centre)
+    }
+
     #[test]
     fn a_shifted_particle_takes_the_local_shear_velocity() {
         // u = G z on the lattice: a particle shifted by δz gets δu = G δz.
         let dx = 0.01;
-        let n = 9;
-        let centre = (4 * n + 4) * n + 4;
-        let mut s = lattice(n, dx, [0.0; 3], centre, [0.0, 0.0, 0.2 * dx]);
         let g = 3.0;
-        for a in 0..s.len() {
-            s.v[a] = SVector::<f64, 3>::new(0.3 + g * s.x[a][2], 0.0, 0.0);
-        }
+        let (s, centre) = sheared(dx, g);
         let z = run(&s, dx);
         let c = z[centre];
         assert!(c.dr[2] < 0.0);
@@ -366,15 +373,11 @@ mod tests {
 
     #[test]
     fn a_lone_shift_gets_the_taylor_increment_from_the_pairwise_form() {
-        // On an ordered lattice in shear one displaced particle shifts (its neighbours barely):
-        // its pairwise increment is the Taylor one, and its neighbours give the momentum up.
+        // On an ordered lattice in shear one displaced particle shifts most (its neighbours
+        // less): its pairwise increment is the Taylor one within 25 %, and its neighbours give
+        // the momentum up.
         let dx = 0.01;
-        let n = 9;
-        let centre = (4 * n + 4) * n + 4;
-        let mut s = lattice(n, dx, [0.0; 3], centre, [0.0, 0.0, 0.2 * dx]);
-        for a in 0..s.len() {
-            s.v[a] = SVector::<f64, 3>::new(0.3 + 3.0 * s.x[a][2], 0.0, 0.0);
-        }
+        let (s, centre) = sheared(dx, 3.0);
         let zt = run_with(&s, dx, Correction::Taylor);
         let zp = run_with(&s, dx, Correction::Pairwise);
         let (t, p) = (zt[centre].du[0], zp[centre].du[0]);
