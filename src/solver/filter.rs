@@ -4,7 +4,7 @@
 use super::kernel::Kernel;
 use super::neighbours::{Neighbours, Periodic};
 use super::State;
-use nalgebra::{DMatrix, SVector};
+use nalgebra::SVector;
 use rayon::prelude::*;
 
 /// Which filter, chosen once per step. SPHysics: `i_densityFilter`.
@@ -61,15 +61,15 @@ pub fn mls<K: Kernel, const D: usize>(s: &mut State<D>, nl: &Neighbours, k: &K, 
         s.vol[a] = s.m[a] / s.rho[a];
     }
     let st = &*s;
-    let betas: Vec<Vec<f64>> = (0..st.len())
+    let betas: Vec<Moment> = (0..st.len())
         .into_par_iter()
         .map(|a| {
+            let mut m = [[0.0; MAX_N]; MAX_N];
             if a < nb || st.iflag[a] == 0 {
-                return Vec::new();
+                return m[0];
             }
             let n = D + 1;
-            let mut m = DMatrix::<f64>::zeros(n, n);
-            m[(0, 0)] = w0 * st.vol[a];
+            m[0][0] = w0 * st.vol[a];
             nl.each_within(
                 a,
                 &st.x,
@@ -78,22 +78,20 @@ pub fn mls<K: Kernel, const D: usize>(s: &mut State<D>, nl: &Neighbours, k: &K, 
                 nb,
                 |b, d: SVector<f64, D>, r2| {
                     let w = k.w(r2.sqrt()) * st.vol[b];
-                    let mut v = vec![1.0; n];
-                    for i in 0..D {
-                        v[i + 1] = d[i];
+                    let mut v = [1.0; MAX_N];
+                    v[1..n].copy_from_slice(d.as_slice());
+                    m[0][0] += w;
+                    for j in 1..n {
+                        m[0][j] += w * v[0] * v[j];
                     }
-                    for i in 0..n {
+                    for i in 1..n {
                         for j in 0..n {
-                            if i == 0 && j == 0 {
-                                m[(0, 0)] += w;
-                            } else {
-                                m[(i, j)] += w * v[i] * v[j];
-                            }
+                            m[i][j] += w * v[i] * v[j];
                         }
                     }
                 },
             );
-            mls_beta(&m)
+            mls_beta(&m, n)
         })
         .collect();
     let new: Vec<Option<f64>> = (0..st.len())
@@ -122,55 +120,109 @@ pub fn mls<K: Kernel, const D: usize>(s: &mut State<D>, nl: &Neighbours, k: &K, 
     }
 }
 
-/// The first column of A⁻¹ (Crout LU, no pivoting), or the Shepard fallback (1/A₁₁, 0, …)
-/// when A is singular by SPHysics' tests.
-fn mls_beta(a: &DMatrix<f64>) -> Vec<f64> {
-    let n = a.nrows();
+/// The largest moment matrix, (D + 1)² for D ≤ 3; smaller D use its top-left block.
+const MAX_N: usize = 4;
+
+/// One row of (D + 1) MLS coefficients (β), padded to [`MAX_N`].
+type Moment = [f64; MAX_N];
+
+/// The first column of A⁻¹ (Crout LU, no pivoting) for the top-left n × n block of `a`, or the
+/// Shepard fallback (1/A₁₁, 0, …) when A is singular by SPHysics' tests.
+fn mls_beta(a: &[[f64; MAX_N]; MAX_N], n: usize) -> Moment {
     let fallback = || {
-        let mut v = vec![0.0; n];
-        v[0] = 1.0 / a[(0, 0)];
+        let mut v = [0.0; MAX_N];
+        v[0] = 1.0 / a[0][0];
         v
     };
-    let amax = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let row_min = (0..n)
-        .map(|i| (0..n).map(|j| a[(i, j)].abs()).sum::<f64>())
+    let amax = a[..n]
+        .iter()
+        .flat_map(|r| &r[..n])
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    let row_min = a[..n]
+        .iter()
+        .map(|r| r[..n].iter().map(|x| x.abs()).sum::<f64>())
         .fold(f64::INFINITY, f64::min);
     if amax < 1e-8 || row_min < 1e-16 {
         return fallback();
     }
     // Crout: A = L U with unit diagonal in U.
-    let mut l = DMatrix::<f64>::zeros(n, n);
-    let mut u = DMatrix::<f64>::identity(n, n);
+    let mut l = [[0.0; MAX_N]; MAX_N];
+    let mut u = [[0.0; MAX_N]; MAX_N];
+    for (i, r) in u.iter_mut().enumerate() {
+        r[i] = 1.0;
+    }
     for j in 0..n {
         for i in j..n {
-            let s: f64 = (0..j).map(|k| l[(i, k)] * u[(k, j)]).sum();
-            l[(i, j)] = a[(i, j)] - s;
+            let s: f64 = (0..j).map(|k| l[i][k] * u[k][j]).sum();
+            l[i][j] = a[i][j] - s;
         }
-        if l[(j, j)] == 0.0 {
+        if l[j][j] == 0.0 {
             return fallback();
         }
         for i in j + 1..n {
-            let s: f64 = (0..j).map(|k| l[(j, k)] * u[(k, i)]).sum();
-            u[(j, i)] = (a[(j, i)] - s) / l[(j, j)];
+            let s: f64 = (0..j).map(|k| l[j][k] * u[k][i]).sum();
+            u[j][i] = (a[j][i] - s) / l[j][j];
         }
     }
-    let diag: Vec<f64> = (0..n).map(|i| l[(i, i)]).collect();
-    let dmin = diag.iter().cloned().fold(f64::INFINITY, f64::min);
-    let dmax = diag.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let dmin = (0..n).map(|i| l[i][i]).fold(f64::INFINITY, f64::min);
+    let dmax = (0..n).map(|i| l[i][i]).fold(f64::NEG_INFINITY, f64::max);
     if dmin.abs() < 1e-14 * dmax.abs() {
         return fallback();
     }
     // Solve A x = e1: L y = e1, U x = y.
-    let mut y = vec![0.0; n];
+    let mut y = [0.0; MAX_N];
     for i in 0..n {
         let rhs = if i == 0 { 1.0 } else { 0.0 };
-        let s: f64 = (0..i).map(|k| l[(i, k)] * y[k]).sum();
-        y[i] = (rhs - s) / l[(i, i)];
+        let s: f64 = (0..i).map(|k| l[i][k] * y[k]).sum();
+        y[i] = (rhs - s) / l[i][i];
     }
-    let mut x = vec![0.0; n];
+    let mut x = [0.0; MAX_N];
     for i in (0..n).rev() {
-        let s: f64 = (i + 1..n).map(|k| u[(i, k)] * x[k]).sum();
+        let s: f64 = (i + 1..n).map(|k| u[i][k] * x[k]).sum();
         x[i] = y[i] - s;
     }
     x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A moment-like symmetric matrix: diagonal-dominant, so the Crout LU needs no pivoting.
+    fn moments(n: usize) -> [[f64; MAX_N]; MAX_N] {
+        let mut a = [[0.0; MAX_N]; MAX_N];
+        for i in 0..n {
+            for j in 0..n {
+                a[i][j] = if i == j {
+                    2.0 + i as f64
+                } else {
+                    0.1 * (i + j) as f64
+                };
+            }
+        }
+        a
+    }
+
+    #[test]
+    fn beta_is_the_first_column_of_the_inverse_in_2d_and_3d() {
+        for n in [3, 4] {
+            let a = moments(n);
+            let beta = mls_beta(&a, n);
+            for (i, row) in a[..n].iter().enumerate() {
+                let e: f64 = row[..n].iter().zip(&beta).map(|(x, b)| x * b).sum();
+                let want = if i == 0 { 1.0 } else { 0.0 };
+                assert!((e - want).abs() < 1e-14, "n = {n}, row {i}: {e}");
+            }
+            assert!(beta[n..].iter().all(|&b| b == 0.0));
+        }
+    }
+
+    #[test]
+    fn a_singular_matrix_falls_back_to_shepard() {
+        let mut a = moments(3);
+        // Row 2 = row 1: singular, caught by the pivot test.
+        a[2] = a[1];
+        let beta = mls_beta(&a, 3);
+        assert_eq!(beta, [1.0 / a[0][0], 0.0, 0.0, 0.0]);
+    }
 }
