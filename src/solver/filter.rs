@@ -191,9 +191,9 @@ mod tests {
     /// A moment-like symmetric matrix: diagonal-dominant, so the Crout LU needs no pivoting.
     fn moments(n: usize) -> [[f64; MAX_N]; MAX_N] {
         let mut a = [[0.0; MAX_N]; MAX_N];
-        for i in 0..n {
-            for j in 0..n {
-                a[i][j] = if i == j {
+        for (i, row) in a.iter_mut().enumerate().take(n) {
+            for (j, x) in row.iter_mut().enumerate().take(n) {
+                *x = if i == j {
                     2.0 + i as f64
                 } else {
                     0.1 * (i + j) as f64
