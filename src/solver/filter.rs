@@ -61,14 +61,14 @@ pub fn mls<K: Kernel, const D: usize>(s: &mut State<D>, nl: &Neighbours, k: &K, 
         s.vol[a] = s.m[a] / s.rho[a];
     }
     let st = &*s;
-    let betas: Vec<Moment> = (0..st.len())
+    let betas: Vec<Beta> = (0..st.len())
         .into_par_iter()
         .map(|a| {
-            let mut m = [[0.0; MAX_N]; MAX_N];
             if a < nb || st.iflag[a] == 0 {
-                return m[0];
+                return [0.0; MAX_N];
             }
             let n = D + 1;
+            let mut m = [[0.0; MAX_N]; MAX_N];
             m[0][0] = w0 * st.vol[a];
             nl.each_within(
                 a,
@@ -80,11 +80,7 @@ pub fn mls<K: Kernel, const D: usize>(s: &mut State<D>, nl: &Neighbours, k: &K, 
                     let w = k.w(r2.sqrt()) * st.vol[b];
                     let mut v = [1.0; MAX_N];
                     v[1..n].copy_from_slice(d.as_slice());
-                    m[0][0] += w;
-                    for j in 1..n {
-                        m[0][j] += w * v[0] * v[j];
-                    }
-                    for i in 1..n {
+                    for i in 0..n {
                         for j in 0..n {
                             m[i][j] += w * v[i] * v[j];
                         }
@@ -123,12 +119,12 @@ pub fn mls<K: Kernel, const D: usize>(s: &mut State<D>, nl: &Neighbours, k: &K, 
 /// The largest moment matrix, (D + 1)² for D ≤ 3; smaller D use its top-left block.
 const MAX_N: usize = 4;
 
-/// One row of (D + 1) MLS coefficients (β), padded to [`MAX_N`].
-type Moment = [f64; MAX_N];
+/// The (D + 1) MLS coefficients β of one particle, padded to [`MAX_N`].
+type Beta = [f64; MAX_N];
 
 /// The first column of A⁻¹ (Crout LU, no pivoting) for the top-left n × n block of `a`, or the
 /// Shepard fallback (1/A₁₁, 0, …) when A is singular by SPHysics' tests.
-fn mls_beta(a: &[[f64; MAX_N]; MAX_N], n: usize) -> Moment {
+fn mls_beta(a: &[[f64; MAX_N]; MAX_N], n: usize) -> Beta {
     let fallback = || {
         let mut v = [0.0; MAX_N];
         v[0] = 1.0 / a[0][0];
