@@ -39,6 +39,22 @@ impl PassConsts {
     }
 }
 
+/// What the force pass reads of a neighbour, packed into one record (96 bytes in 3D) so that
+/// a pair touches one or two cache lines for it instead of one per attribute array; built
+/// once per pass (the SPS stress, read only by SPS cases, stays in its own array).
+#[derive(Clone, Copy)]
+struct Near<const D: usize> {
+    x: SVector<f64, D>,
+    v: SVector<f64, D>,
+    /// P/ρ².
+    pr: f64,
+    p: f64,
+    rho: f64,
+    c: f64,
+    m: f64,
+    vol: f64,
+}
+
 #[derive(Clone, Copy)]
 struct Rates<const D: usize> {
     acc: SVector<f64, D>,
@@ -90,11 +106,19 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
     eta2: f64,
 ) -> (f64, u64) {
     let n = s.len();
-    let pr: Vec<f64> =
-        s.p.par_iter()
-            .zip(&s.rho)
-            .map(|(p, r)| p / (r * r))
-            .collect();
+    let near: Vec<Near<D>> = (0..n)
+        .into_par_iter()
+        .map(|a| Near {
+            x: s.x[a],
+            v: s.v[a],
+            pr: s.p[a] / (s.rho[a] * s.rho[a]),
+            p: s.p[a],
+            rho: s.rho[a],
+            c: s.c[a],
+            m: s.m[a],
+            vol: s.vol[a],
+        })
+        .collect();
     let tensile = k.tensile_w();
     let support2 = k.support2();
     let identity = SMatrix::<f64, D, D>::identity();
@@ -123,54 +147,63 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
                 &identity
             };
             let tau_a = if V::SPS { &st.tau[a] } else { &zero_tau };
+            let pa = near[a];
             let ra = if tensile.is_some() {
-                tensile_r(st.p[a], pr[a])
+                tensile_r(pa.p, pa.pr)
             } else {
                 0.0
             };
-            nl.each_within(a, &st.x, per, support2, 0, |b, d, r2| {
-                r.pairs += 1;
-                let dist = r2.sqrt();
-                let (w, fr) = k.wf(dist);
-                let g = C::grad(la, fr * d);
-                let dv = st.v[a] - st.v[b];
-                let dot = d.dot(&dv);
-                let vd = dot / (r2 + eta2);
-                if vd > r.visc_dt {
-                    r.visc_dt = vd;
-                }
-                let mut p_v = pr[a] + pr[b];
-                if let Some(wdp) = tensile {
-                    let f = (w / wdp).powi(4);
-                    p_v += (ra + tensile_r(st.p[b], pr[b])) * f;
-                }
-                let m_b = st.m[b];
-                r.acc -= m_b * p_v * g;
-                let tau_b = if V::SPS { &st.tau[b] } else { &zero_tau };
-                let pair = Pair {
-                    dv,
-                    rab: d,
-                    r2,
-                    g,
-                    rho: [st.rho[a], st.rho[b]],
-                    c_bar: 0.5 * (st.c[a] + st.c[b]),
-                    dot,
-                    m_b,
-                };
-                let (va, term2) = visc.pair(&pair, [tau_a, tau_b]);
-                r.acc += va;
-                let gdv = g.dot(&dv);
-                r.tedot += m_b * (0.5 * p_v * gdv + term2);
-                r.rdot += m_b * gdv;
-                let rho_bar = 0.5 * (st.rho[a] + st.rho[b]);
-                r.ux -= (m_b * w / rho_bar) * dv;
-                if C::CODE == 1 && b >= nb {
-                    r.shepard += w * st.vol[b];
-                }
-                if V::SPS {
-                    r.grad -= st.vol[b] * dv * g.transpose();
-                }
-            });
+            nl.each_near(
+                a,
+                &near,
+                |q| &q.x,
+                per,
+                support2,
+                0,
+                |b, q, d, r2| {
+                    r.pairs += 1;
+                    let dist = r2.sqrt();
+                    let (w, fr) = k.wf(dist);
+                    let g = C::grad(la, fr * d);
+                    let dv = pa.v - q.v;
+                    let dot = d.dot(&dv);
+                    let vd = dot / (r2 + eta2);
+                    if vd > r.visc_dt {
+                        r.visc_dt = vd;
+                    }
+                    let mut p_v = pa.pr + q.pr;
+                    if let Some(wdp) = tensile {
+                        let f = (w / wdp).powi(4);
+                        p_v += (ra + tensile_r(q.p, q.pr)) * f;
+                    }
+                    let m_b = q.m;
+                    r.acc -= m_b * p_v * g;
+                    let tau_b = if V::SPS { &st.tau[b] } else { &zero_tau };
+                    let pair = Pair {
+                        dv,
+                        rab: d,
+                        r2,
+                        g,
+                        rho: [pa.rho, q.rho],
+                        c_bar: 0.5 * (pa.c + q.c),
+                        dot,
+                        m_b,
+                    };
+                    let (va, term2) = visc.pair(&pair, [tau_a, tau_b]);
+                    r.acc += va;
+                    let gdv = g.dot(&dv);
+                    r.tedot += m_b * (0.5 * p_v * gdv + term2);
+                    r.rdot += m_b * gdv;
+                    let rho_bar = 0.5 * (pa.rho + q.rho);
+                    r.ux -= (m_b * w / rho_bar) * dv;
+                    if C::CODE == 1 && b >= nb {
+                        r.shepard += w * q.vol;
+                    }
+                    if V::SPS {
+                        r.grad -= q.vol * dv * g.transpose();
+                    }
+                },
+            );
             r
         })
         .collect();

@@ -71,17 +71,49 @@ impl Neighbours {
         from: usize,
         mut f: impl FnMut(usize, SVector<f64, D>, f64),
     ) {
-        for &b in self.of(a) {
-            let b = b as usize;
-            if b < from {
-                continue;
+        self.each_near(a, x, |x| x, per, support2, from, |b, _, d, r2| f(b, d, r2));
+    }
+
+    /// [`Self::each_within`] over per-particle records `items` whose position `pos` gives:
+    /// `f(b, &items[b], r_a − r_b, |r_a − r_b|²)`. A pass that packs what it reads of a
+    /// neighbour into one record touches one or two cache lines per pair instead of one per
+    /// attribute array; the pairs, their order and the arithmetic are those of `each_within`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn each_near<T, const D: usize>(
+        &self,
+        a: usize,
+        items: &[T],
+        pos: impl Fn(&T) -> &SVector<f64, D>,
+        per: &Periodic<D>,
+        support2: f64,
+        from: usize,
+        mut f: impl FnMut(usize, &T, SVector<f64, D>, f64),
+    ) {
+        // Two stages per chunk of the list: a branch-free filter that compacts the pairs in
+        // support (with their r_ab and r²), then the calls. In a developed flow which listed
+        // neighbours fall inside 2h is random, and a branch on it mispredicts about once in
+        // three candidates; the pairs, their order and their values are the same.
+        const CHUNK: usize = 64;
+        let xa = *pos(&items[a]);
+        let mut bs = [0u32; CHUNK];
+        let mut ds = [SVector::<f64, D>::zeros(); CHUNK];
+        let mut r2s = [0.0f64; CHUNK];
+        for chunk in self.of(a).chunks(CHUNK) {
+            let mut k = 0;
+            for &b in chunk {
+                let d = per.delta(&xa, pos(&items[b as usize]));
+                let r2 = d.norm_squared();
+                bs[k] = b;
+                ds[k] = d;
+                r2s[k] = r2;
+                let keep = (b as usize >= from) & !((r2 >= support2) | (r2 <= 1e-18));
+                k += usize::from(keep);
             }
-            let d = per.delta(&x[a], &x[b]);
-            let r2 = d.norm_squared();
-            if r2 >= support2 || r2 <= 1e-18 {
-                continue;
+            for j in 0..k {
+                let b = bs[j] as usize;
+                f(b, &items[b], ds[j], r2s[j]);
             }
-            f(b, d, r2);
         }
     }
 
@@ -303,5 +335,65 @@ mod tests {
         assert!(moved_beyond(&x, &x0, &per, 0.001));
         x[0][0] = 0.1319 - 0.0009;
         assert!(!moved_beyond(&x, &x0, &per, 0.001));
+    }
+
+    #[test]
+    fn the_pair_filter_keeps_the_pairs_and_the_list_order_across_chunks() {
+        // 300 pseudo-random particles in a periodic box, one list holding every other
+        // particle in a scrambled order (several 64-entry chunks, most out of support, some
+        // across the periodic plane, one coincident with a): each_within must give exactly
+        // the pairs a plain per-candidate test gives, in the list's order, with the same
+        // r_ab and r², for `from` = 0 and for a fluid-only `from`.
+        let per = Periodic::<3> {
+            length: [0.1, 0.0, 0.0],
+            min: [0.0; 3],
+        };
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let n = 300;
+        let mut x: Vec<SVector<f64, 3>> = (0..n)
+            .map(|_| SVector::<f64, 3>::new(0.1 * rnd(), 0.05 * rnd(), 0.05 * rnd()))
+            .collect();
+        x[0] = SVector::<f64, 3>::new(0.005, 0.025, 0.025);
+        x[7] = x[0];
+        x[8] = SVector::<f64, 3>::new(0.098, 0.026, 0.024);
+        let mut order: Vec<u32> = (1..n as u32).collect();
+        for i in (1..order.len()).rev() {
+            let j = (rnd() * (i + 1) as f64) as usize;
+            order.swap(i, j);
+        }
+        let mut start = vec![0usize; n + 1];
+        for s in start.iter_mut().skip(1) {
+            *s = order.len();
+        }
+        let nl = Neighbours { start, list: order };
+        let support2 = 0.02f64 * 0.02;
+        for from in [0usize, 100] {
+            let mut got = Vec::new();
+            nl.each_within(0, &x, &per, support2, from, |b, d, r2| got.push((b, d, r2)));
+            let mut want = Vec::new();
+            for &b in nl.of(0) {
+                let b = b as usize;
+                let d = per.delta(&x[0], &x[b]);
+                let r2 = d.norm_squared();
+                if b >= from && r2 < support2 && r2 > 1e-18 {
+                    want.push((b, d, r2));
+                }
+            }
+            assert!(
+                want.len() > 5 && want.len() < nl.of(0).len() / 4,
+                "{}",
+                want.len()
+            );
+            assert!(want
+                .iter()
+                .any(|&(b, _, _)| (x[b][0] - x[0][0]).abs() > 0.05));
+            assert_eq!(got, want);
+        }
     }
 }

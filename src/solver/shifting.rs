@@ -101,6 +101,27 @@ impl<const D: usize> Shift<D> {
     }
 }
 
+/// What the shifting passes read of a neighbour, packed into one 64-byte record in 3D (a
+/// cache line) instead of one load per attribute array.
+#[derive(Clone, Copy)]
+#[repr(align(64))]
+struct Near<const D: usize> {
+    x: SVector<f64, D>,
+    v: SVector<f64, D>,
+    rho: f64,
+    vol: f64,
+}
+
+/// The second pass's record: position, velocity, volume, mass and the first pass's δr.
+#[derive(Clone, Copy)]
+struct NearShift<const D: usize> {
+    x: SVector<f64, D>,
+    v: SVector<f64, D>,
+    dr: SVector<f64, D>,
+    vol: f64,
+    m: f64,
+}
+
 /// The shifts of every particle for a step of length `dt` (zero for boundary and parked ones).
 pub fn shifts<K: Kernel, const D: usize>(
     s: &State<D>,
@@ -115,33 +136,51 @@ pub fn shifts<K: Kernel, const D: usize>(
     let coef = sh.a * k.h() * dt;
     let surface = D as f64 - 0.5;
     let taylor = sh.correction == Correction::Taylor;
+    let near: Vec<Near<D>> = (0..s.len())
+        .into_par_iter()
+        .map(|a| Near {
+            x: s.x[a],
+            v: s.v[a],
+            rho: s.rho[a],
+            vol: s.vol[a],
+        })
+        .collect();
     let mut z: Vec<Shift<D>> = (0..s.len())
         .into_par_iter()
         .map(|a| {
             if a < s.nb || s.iflag[a] == 0 {
                 return Shift::none();
             }
+            let pa = near[a];
             let mut gc = SVector::<f64, D>::zeros();
             let mut normal = SVector::<f64, D>::zeros();
             let mut gu = SMatrix::<f64, D, D>::zeros();
             let mut grho = SVector::<f64, D>::zeros();
             let mut div_r = 0.0;
-            nl.each_within(a, &s.x, per, k.support2(), 0, |b, d, r2| {
-                let (w, f) = k.wf(r2.sqrt());
-                let g = f * d;
-                let vb = s.vol[b];
-                let q = w / wdx;
-                gc += vb * (1.0 + ANTI_PAIRING * q * q * q * q) * g;
-                normal -= vb * g;
-                div_r -= vb * f * r2;
-                if taylor {
-                    gu += vb * (s.v[b] - s.v[a]) * g.transpose();
-                }
-                if b >= s.nb {
-                    grho += vb * (s.rho[b] - s.rho[a]) * g;
-                }
-            });
-            let mut dr = -coef * s.v[a].norm() * gc;
+            nl.each_near(
+                a,
+                &near,
+                |q| &q.x,
+                per,
+                k.support2(),
+                0,
+                |b, q, d, r2| {
+                    let (w, f) = k.wf(r2.sqrt());
+                    let g = f * d;
+                    let vb = q.vol;
+                    let qw = w / wdx;
+                    gc += vb * (1.0 + ANTI_PAIRING * qw * qw * qw * qw) * g;
+                    normal -= vb * g;
+                    div_r -= vb * f * r2;
+                    if taylor {
+                        gu += vb * (q.v - pa.v) * g.transpose();
+                    }
+                    if b >= s.nb {
+                        grho += vb * (q.rho - pa.rho) * g;
+                    }
+                },
+            );
+            let mut dr = -coef * pa.v.norm() * gc;
             if div_r < surface {
                 let n2 = normal.norm_squared();
                 if n2 > 0.0 {
@@ -161,6 +200,16 @@ pub fn shifts<K: Kernel, const D: usize>(
         })
         .collect();
     if !taylor {
+        let near: Vec<NearShift<D>> = (0..s.len())
+            .into_par_iter()
+            .map(|a| NearShift {
+                x: s.x[a],
+                v: s.v[a],
+                dr: z[a].dr,
+                vol: s.vol[a],
+                m: s.m[a],
+            })
+            .collect();
         let du: Vec<SVector<f64, D>> = (0..s.len())
             .into_par_iter()
             .map(|a| {
@@ -168,13 +217,22 @@ pub fn shifts<K: Kernel, const D: usize>(
                 if a < s.nb || s.iflag[a] == 0 {
                     return du;
                 }
-                let (ma, va) = (s.m[a], s.vol[a]);
-                nl.each_within(a, &s.x, per, k.support2(), s.nb, |b, d, r2| {
-                    let (_, f) = k.wf(r2.sqrt());
-                    let rel = z[a].dr - z[b].dr;
-                    let w = 0.5 * (ma * s.vol[b] + s.m[b] * va) * f * d.dot(&rel);
-                    du += w * (s.v[b] - s.v[a]);
-                });
+                let pa = near[a];
+                let (ma, va) = (pa.m, pa.vol);
+                nl.each_near(
+                    a,
+                    &near,
+                    |q| &q.x,
+                    per,
+                    k.support2(),
+                    s.nb,
+                    |_, q, d, r2| {
+                        let (_, f) = k.wf(r2.sqrt());
+                        let rel = pa.dr - q.dr;
+                        let w = 0.5 * (ma * q.vol + q.m * va) * f * d.dot(&rel);
+                        du += w * (q.v - pa.v);
+                    },
+                );
                 du / ma
             })
             .collect();
