@@ -427,6 +427,31 @@ fn every_shipped_flume_case_parses_and_the_coarse_ones_generate_their_documented
         };
         assert_eq!((r.shift_a, r.shift_cap), shift, "{name}");
     }
+    // The c0 = 10 m/s variants of the shifting cases (fourteenth session): their twins with
+    // only the sound-speed coefficient changed, to c0 = coef √(g H) = 10 m/s.
+    for n in 1..=4 {
+        for sps in ["", "_stockSPS"] {
+            let name = format!("Flume{n}_coarse{sps}_bc3_shift");
+            let twin = sphysics::case::Case::read(&dir.join(format!("{name}.txt")), &opts).unwrap();
+            let path = dir.join(format!("{name}_c10.txt"));
+            let mut c = sphysics::case::Case::read(&path, &opts).unwrap();
+            let c0 = c.coef_sound * (9.81 * c.h_swl).sqrt();
+            assert!((c0 - 10.0).abs() < 1e-3, "{name}_c10: c0 = {c0}");
+            assert!(c.warnings.is_empty(), "{name}_c10");
+            c.coef_sound = twin.coef_sound;
+            c.source = twin.source.clone();
+            let answers = |c: &sphysics::case::Case| {
+                c.transcript
+                    .iter()
+                    .filter(|a| a.question != "coef_sound")
+                    .cloned()
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(answers(&c), answers(&twin), "{name}_c10");
+            c.transcript = twin.transcript.clone();
+            assert_eq!(c, twin, "{name}_c10");
+        }
+    }
 }
 
 /// `CASE` with the Boundary Conditions answer replaced and a run of `tmax` seconds writing

@@ -92,8 +92,9 @@ impl Neighbours {
     ) {
         // Two stages per chunk of the list: a branch-free filter that compacts the pairs in
         // support (with their r_ab and r²), then the calls. In a developed flow which listed
-        // neighbours fall inside 2h is random, and a branch on it mispredicts about once in
-        // three candidates; the pairs, their order and their values are the same.
+        // neighbours fall inside 2h follows no pattern (about a third of them do not), so a
+        // branch on it cannot be predicted; the pairs, their order and their values are the
+        // same as with the branch.
         const CHUNK: usize = 64;
         let xa = *pos(&items[a]);
         let mut bs = [0u32; CHUNK];
