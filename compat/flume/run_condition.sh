@@ -7,7 +7,10 @@
 # N = 1..4. VARIANT picks the case files' suffix: at the coarse dx the default `bc3_shift`
 # (Boundary Conditions 3 and particle shifting, the tenth session's remedy: the cases
 # FlumeN_coarse_bc3_shift.txt and FlumeN_coarse_stockSPS_bc3_shift.txt), `plain` for the
-# original FlumeN_coarse.txt and its stock twin; the paper's dx has only `plain`.
+# original FlumeN_coarse.txt and its stock twin, `bc3_shift_c10` for the shifting cases at
+# c0 = 10 m/s (half the steps, about 1.2 h per case; the first layer settles on the bed and D1
+# is +6.7 % instead of +3.9 % on condition 1: REPORT.md, fourteenth session); the paper's dx has
+# only `plain`.
 # Results: RUNS_DIR/<case name in lower case>/stats/summary.md (and the CSV/SVG beside it) for
 # each case, the stock-SPS twin too at the coarse dx. At the coarse dx a run takes about
 # 1.5-2 h on 2 cores; at the paper's dx about 200 h (see REPORT.md).
