@@ -29,4 +29,7 @@ pub mod post;
 pub mod solver;
 pub mod tradeoff;
 
+#[cfg(test)]
+mod test_rng;
+
 pub use error::{Error, Location, Result};

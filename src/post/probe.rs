@@ -822,13 +822,7 @@ mod tests {
     /// A pseudo-random 2D or 3D cloud (fluid after `nb` boundary particles).
     fn cloud(dim: Dim, n: usize, nb: usize) -> (Particles, Kinds) {
         let mut p = Particles::new(dim);
-        let mut s = 12345u64;
-        let mut rnd = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = crate::test_rng::uniform(12345);
         for _ in 0..n {
             p.x.push(rnd());
             p.z.push(rnd() * 0.5);

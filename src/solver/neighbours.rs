@@ -349,13 +349,7 @@ mod tests {
             length: [0.1, 0.0, 0.0],
             min: [0.0; 3],
         };
-        let mut seed = 12345u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = crate::test_rng::uniform(12345);
         let n = 300;
         let mut x: Vec<SVector<f64, 3>> = (0..n)
             .map(|_| SVector::<f64, 3>::new(0.1 * rnd(), 0.05 * rnd(), 0.05 * rnd()))

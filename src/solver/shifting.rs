@@ -385,13 +385,8 @@ mod tests {
         let n = 9;
         let mut s = lattice(n, dx, [0.0; 3], 0, [0.0; 3]);
         // Deterministic pseudo-random offsets up to 0.25 dx and velocity noise.
-        let mut seed = 12345u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
-        };
+        let mut uniform = crate::test_rng::uniform(12345);
+        let mut rnd = || uniform() - 0.5;
         for a in 0..s.len() {
             let off = SVector::<f64, 3>::new(rnd(), rnd(), rnd()) * 0.5 * dx;
             s.x[a] += off;
