@@ -13,10 +13,12 @@
 # only `plain`.
 # Results: RUNS_DIR/<case name in lower case>/stats/summary.md (and the CSV/SVG beside it) for
 # each case, the stock-SPS twin too at the coarse dx. At the coarse dx a run takes about
-# 1.5-2 h on 2 cores; at the paper's dx about 200 h (see REPORT.md).
+# 2.1 h on 2 cores (bc3_shift), 1.2 h (bc3_shift_c10), 1.3-1.6 h (plain); at the paper's dx
+# about 200 h (see REPORT.md).
 #
 # CD=0.53 compat/flume/run_condition.sh N ... runs the cases with the drag coefficient C_d
-# replaced (the shipped cases have 0.45; REPORT.md "C_d calibration"): the edited case is
+# replaced (the shipped cases have 0.45; REPORT.md "C_d calibration": 0.53 holds condition 1's
+# Ū in a restart, but from t = 0 moves it by 2 % only, thirteenth session): the edited case is
 # written beside the run as <case>_cd<CD>.txt and the run goes to <case>_cd<CD>/.
 set -euo pipefail
 n=${1:?condition 1-4}
