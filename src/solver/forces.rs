@@ -41,7 +41,7 @@ impl PassConsts {
 
 /// What the force pass reads of a neighbour, packed into one record (96 bytes in 3D) so that
 /// a pair touches one or two cache lines for it instead of one per attribute array; built
-/// once per pass (the SPS stress, read only by SPS cases, stays in its own array).
+/// once per pass.
 #[derive(Clone, Copy)]
 struct Near<const D: usize> {
     x: SVector<f64, D>,
@@ -53,6 +53,72 @@ struct Near<const D: usize> {
     c: f64,
     m: f64,
     vol: f64,
+}
+
+impl<const D: usize> Near<D> {
+    fn of(s: &State<D>, a: usize) -> Self {
+        Self {
+            x: s.x[a],
+            v: s.v[a],
+            pr: s.p[a] / (s.rho[a] * s.rho[a]),
+            p: s.p[a],
+            rho: s.rho[a],
+            c: s.c[a],
+            m: s.m[a],
+            vol: s.vol[a],
+        }
+    }
+}
+
+/// A neighbour's record in the force pass: [`Near`] alone, or with the stored SPS stress
+/// τ/ρ² beside it for SPS cases, so that the stress of b arrives with b's other values instead
+/// of from a second array (one more cache miss per pair in a developed flow, where b's index
+/// is far from a's). Chosen once per pass from `Viscosity::SPS`.
+trait Record<const D: usize>: Copy + Send + Sync {
+    fn of(s: &State<D>, a: usize) -> Self;
+    fn near(&self) -> &Near<D>;
+    /// The stored τ/ρ² (zero for a case without SPS).
+    fn tau(&self) -> SMatrix<f64, D, D>;
+}
+
+impl<const D: usize> Record<D> for Near<D> {
+    #[inline(always)]
+    fn of(s: &State<D>, a: usize) -> Self {
+        Near::of(s, a)
+    }
+    #[inline(always)]
+    fn near(&self) -> &Near<D> {
+        self
+    }
+    #[inline(always)]
+    fn tau(&self) -> SMatrix<f64, D, D> {
+        SMatrix::zeros()
+    }
+}
+
+/// [`Near`] with the SPS stress τ/ρ² of the particle.
+#[derive(Clone, Copy)]
+struct NearSps<const D: usize> {
+    near: Near<D>,
+    tau: SMatrix<f64, D, D>,
+}
+
+impl<const D: usize> Record<D> for NearSps<D> {
+    #[inline(always)]
+    fn of(s: &State<D>, a: usize) -> Self {
+        Self {
+            near: Near::of(s, a),
+            tau: s.tau[a],
+        }
+    }
+    #[inline(always)]
+    fn near(&self) -> &Near<D> {
+        &self.near
+    }
+    #[inline(always)]
+    fn tau(&self) -> SMatrix<f64, D, D> {
+        self.tau
+    }
 }
 
 #[derive(Clone, Copy)]
@@ -105,27 +171,33 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
     pc: &PassConsts,
     eta2: f64,
 ) -> (f64, u64) {
+    let rates = if V::SPS {
+        pair_rates::<NearSps<D>, K, C, V, D>(s, nl, k, visc, per, kgc, eta2)
+    } else {
+        pair_rates::<Near<D>, K, C, V, D>(s, nl, k, visc, per, kgc, eta2)
+    };
+    finish::<K, C, V, D>(s, &rates, k, visc, pc)
+}
+
+/// The pair sums of every particle, reading neighbours from records of type `R`.
+#[allow(clippy::too_many_arguments)]
+fn pair_rates<R: Record<D>, K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
+    s: &State<D>,
+    nl: &Neighbours,
+    k: &K,
+    visc: &V,
+    per: &Periodic<D>,
+    kgc: &[SMatrix<f64, D, D>],
+    eta2: f64,
+) -> Vec<Rates<D>> {
     let n = s.len();
-    let near: Vec<Near<D>> = (0..n)
-        .into_par_iter()
-        .map(|a| Near {
-            x: s.x[a],
-            v: s.v[a],
-            pr: s.p[a] / (s.rho[a] * s.rho[a]),
-            p: s.p[a],
-            rho: s.rho[a],
-            c: s.c[a],
-            m: s.m[a],
-            vol: s.vol[a],
-        })
-        .collect();
+    let near: Vec<R> = (0..n).into_par_iter().map(|a| R::of(s, a)).collect();
     let tensile = k.tensile_w();
     let support2 = k.support2();
     let identity = SMatrix::<f64, D, D>::identity();
-    let zero_tau = SMatrix::<f64, D, D>::zeros();
     let nb = s.nb;
-    let st = &*s;
-    let rates: Vec<Rates<D>> = (0..n)
+    let st = s;
+    (0..n)
         .into_par_iter()
         .map(|a| {
             let mut r = Rates {
@@ -146,8 +218,8 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
             } else {
                 &identity
             };
-            let tau_a = if V::SPS { &st.tau[a] } else { &zero_tau };
-            let pa = near[a];
+            let tau_a = near[a].tau();
+            let pa = *near[a].near();
             let ra = if tensile.is_some() {
                 tensile_r(pa.p, pa.pr)
             } else {
@@ -156,11 +228,12 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
             nl.each_near(
                 a,
                 &near,
-                |q| &q.x,
+                |q| &q.near().x,
                 per,
                 support2,
                 0,
-                |b, q, d, r2| {
+                |b, rec, d, r2| {
+                    let q = rec.near();
                     r.pairs += 1;
                     let dist = r2.sqrt();
                     let (w, fr) = k.wf(dist);
@@ -178,7 +251,7 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
                     }
                     let m_b = q.m;
                     r.acc -= m_b * p_v * g;
-                    let tau_b = if V::SPS { &st.tau[b] } else { &zero_tau };
+                    let tau_b = rec.tau();
                     let pair = Pair {
                         dv,
                         rab: d,
@@ -189,7 +262,7 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
                         dot,
                         m_b,
                     };
-                    let (va, term2) = visc.pair(&pair, [tau_a, tau_b]);
+                    let (va, term2) = visc.pair(&pair, [&tau_a, &tau_b]);
                     r.acc += va;
                     let gdv = g.dot(&dv);
                     r.tedot += m_b * (0.5 * p_v * gdv + term2);
@@ -206,7 +279,19 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
             );
             r
         })
-        .collect();
+        .collect()
+}
+
+/// Writes a pass's pair sums into the state (XSPH with its Shepard sum, the SPS stress from
+/// the velocity gradients) and returns the pass's `visc_dt` and pair count.
+fn finish<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
+    s: &mut State<D>,
+    rates: &[Rates<D>],
+    k: &K,
+    visc: &V,
+    pc: &PassConsts,
+) -> (f64, u64) {
+    let nb = s.nb;
     let mut visc_dt = 0.0f64;
     let pairs: u64 = rates.iter().map(|r| u64::from(r.pairs)).sum();
     let w0 = k.w0();
@@ -237,7 +322,7 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
             }
             *xcor = xc;
         });
-    for r in &rates {
+    for r in rates {
         if r.visc_dt > visc_dt {
             visc_dt = r.visc_dt;
         }
