@@ -264,6 +264,8 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
     assert!((sm.d1 - d1_steady).abs() < 0.01, "{} vs {d1_steady}", sm.d1);
     assert!(sm.frames >= 19, "{} frames", sm.frames);
     assert!(sm.u_bulk_std_rel < 0.01, "{sm:?}");
+    // The fitted drift over the window stays below 1 %, as the end-to-end change does.
+    assert!(sm.u_bulk_trend.abs() < 0.01, "{sm:?}");
     // The bed drag recomputed from the frames' particles is the solver's (FLUME_FORCES
     // averages over each interval, the frames sample its ends).
     assert!(

@@ -231,6 +231,11 @@ pub struct Summary {
     pub u_bulk: f64,
     /// Its standard deviation over the window, relative to the mean.
     pub u_bulk_std_rel: f64,
+    /// Its drift over the window: the least-squares slope of Ū(t) (FLUME_FORCES rows) times
+    /// the window's length, relative to the mean; negative when the flow decelerates. A
+    /// stationary window has both this and `u_bulk_std_rel` near zero; a steady drift shows
+    /// here with its sign, where the standard deviation only says that Ū moved.
+    pub u_bulk_trend: f64,
     /// Measured Ū (Table 1), 0 if unknown.
     pub u_bulk_measured: f64,
     /// (Ū − Ū_measured)/Ū_measured.
@@ -635,6 +640,8 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     let ub: Vec<f64> = win.iter().map(|r| r.px / r.mass).collect();
     let u_mean = ub.iter().sum::<f64>() / ub.len() as f64;
     let u_std = (ub.iter().map(|u| (u - u_mean).powi(2)).sum::<f64>() / ub.len() as f64).sqrt();
+    let tb: Vec<f64> = win.iter().map(|r| r.time).collect();
+    let u_trend = linear_slope(&tb, &ub) * (o.to - o.from) / u_mean.abs().max(1e-30);
     // Momentum at the window's start: the last row at or before `from` (or the first row).
     let p_start = ff
         .rows
@@ -716,6 +723,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         fluid_particles,
         u_bulk: u_mean,
         u_bulk_std_rel: u_std / u_mean.abs().max(1e-30),
+        u_bulk_trend: u_trend,
         u_bulk_measured: rough.u_bulk,
         u_bulk_error: (rough.u_bulk > 0.0).then(|| (u_mean - rough.u_bulk) / rough.u_bulk),
         tau_b,
@@ -927,6 +935,10 @@ impl FlumeStats {
         );
         row("Ū error vs Table 1", s.u_bulk_error.map_or("—".into(), pct));
         row("Ū std / mean over the window", pct(s.u_bulk_std_rel));
+        row(
+            "Ū drift over the window (linear fit × window / mean)",
+            pct(s.u_bulk_trend),
+        );
         row("U_max (m/s)", format!("{:.4}", s.u_max));
         row("τ_b (Pa)", format!("{:.3}", s.tau_b));
         row(
@@ -1195,9 +1207,45 @@ impl FlumeStats {
     }
 }
 
+/// Least-squares slope of `y` against `x` (0 when fewer than two distinct x).
+fn linear_slope(x: &[f64], y: &[f64]) -> f64 {
+    let n = x.len().min(y.len());
+    if n < 2 {
+        return 0.0;
+    }
+    let mx = x[..n].iter().sum::<f64>() / n as f64;
+    let my = y[..n].iter().sum::<f64>() / n as f64;
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for (xi, yi) in x[..n].iter().zip(&y[..n]) {
+        sxy += (xi - mx) * (yi - my);
+        sxx += (xi - mx) * (xi - mx);
+    }
+    if sxx > 0.0 {
+        sxy / sxx
+    } else {
+        0.0
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_drift_is_the_fitted_slope() {
+        let t: Vec<f64> = (0..31).map(|i| 3.0 + 0.1 * f64::from(i)).collect();
+        // Ū = 0.36 − 0.006 (t − 3) with a zero-mean wiggle: slope −0.006 m/s².
+        let u: Vec<f64> = t
+            .iter()
+            .enumerate()
+            .map(|(i, t)| 0.36 - 0.006 * (t - 3.0) + if i % 2 == 0 { 1e-4 } else { -1e-4 })
+            .collect();
+        let slope = linear_slope(&t, &u);
+        assert!((slope + 0.006).abs() < 2e-5, "{slope}");
+        assert!(linear_slope(&t, &vec![0.3; t.len()]).abs() < 1e-12);
+        assert_eq!(linear_slope(&[1.0], &[2.0]), 0.0);
+        assert_eq!(linear_slope(&[1.0, 1.0], &[2.0, 3.0]), 0.0);
+    }
 
     fn sample(y: f64, z: f64, u: [f64; 3]) -> Sample {
         Sample {
