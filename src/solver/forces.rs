@@ -55,21 +55,6 @@ struct Near<const D: usize> {
     vol: f64,
 }
 
-impl<const D: usize> Near<D> {
-    fn of(s: &State<D>, a: usize) -> Self {
-        Self {
-            x: s.x[a],
-            v: s.v[a],
-            pr: s.p[a] / (s.rho[a] * s.rho[a]),
-            p: s.p[a],
-            rho: s.rho[a],
-            c: s.c[a],
-            m: s.m[a],
-            vol: s.vol[a],
-        }
-    }
-}
-
 /// A neighbour's record in the force pass: [`Near`] alone, or with the stored SPS stress
 /// τ/ρ² beside it for SPS cases, so that the stress of b arrives with b's other values instead
 /// of from a second array (one more cache miss per pair in a developed flow, where b's index
@@ -84,7 +69,16 @@ trait Record<const D: usize>: Copy + Send + Sync {
 impl<const D: usize> Record<D> for Near<D> {
     #[inline(always)]
     fn of(s: &State<D>, a: usize) -> Self {
-        Near::of(s, a)
+        Self {
+            x: s.x[a],
+            v: s.v[a],
+            pr: s.p[a] / (s.rho[a] * s.rho[a]),
+            p: s.p[a],
+            rho: s.rho[a],
+            c: s.c[a],
+            m: s.m[a],
+            vol: s.vol[a],
+        }
     }
     #[inline(always)]
     fn near(&self) -> &Near<D> {
@@ -107,7 +101,7 @@ impl<const D: usize> Record<D> for NearSps<D> {
     #[inline(always)]
     fn of(s: &State<D>, a: usize) -> Self {
         Self {
-            near: Near::of(s, a),
+            near: <Near<D> as Record<D>>::of(s, a),
             tau: s.tau[a],
         }
     }
@@ -196,7 +190,6 @@ fn pair_rates<R: Record<D>, K: Kernel, C: Correction<D>, V: Viscosity<D>, const 
     let support2 = k.support2();
     let identity = SMatrix::<f64, D, D>::identity();
     let nb = s.nb;
-    let st = s;
     (0..n)
         .into_par_iter()
         .map(|a| {
@@ -210,7 +203,7 @@ fn pair_rates<R: Record<D>, K: Kernel, C: Correction<D>, V: Viscosity<D>, const 
                 grad: SMatrix::zeros(),
                 pairs: 0,
             };
-            if st.iflag[a] == 0 {
+            if s.iflag[a] == 0 {
                 return r;
             }
             let la = if C::CODE == 2 && !kgc.is_empty() {
