@@ -8,6 +8,7 @@
 
 mod common;
 
+use sphysics::case::Geometry;
 use sphysics::io::flume_forces::FlumeForces;
 use sphysics::io::indat::{Indat, RoughChannel};
 use sphysics::io::part::Particles;
@@ -453,6 +454,21 @@ fn every_shipped_flume_case_parses_and_the_coarse_ones_generate_their_documented
             c.transcript = twin.transcript.clone();
             assert_eq!(c, twin, "{name}_c10");
         }
+        // The developed starts (sixteenth session): the c10 case with m = 0 and Ū = 0.
+        let c10 = format!("Flume{n}_coarse_bc3_shift_c10");
+        let twin = sphysics::case::Case::read(&dir.join(format!("{c10}.txt")), &opts).unwrap();
+        let mut c = sphysics::case::Case::read(&dir.join(format!("{c10}_dev.txt")), &opts).unwrap();
+        assert!(c.warnings.is_empty(), "{c10}_dev");
+        match (&mut c.geometry, &twin.geometry) {
+            (Geometry::Flume(f), Geometry::Flume(t)) => {
+                assert_eq!((f.u_bulk, f.m), (0.0, 0.0), "{c10}_dev");
+                (f.u_bulk, f.m) = (t.u_bulk, t.m);
+            }
+            _ => panic!("{c10}_dev: not a flume"),
+        }
+        c.source = twin.source.clone();
+        c.transcript = twin.transcript.clone();
+        assert_eq!(c, twin, "{c10}_dev");
     }
 }
 
@@ -888,4 +904,94 @@ fn filter_answer_22_selects_the_momentum_conserving_shift_correction() {
         "wall part {wall:?} of the Taylor change {pt:?}"
     );
     let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn developed_start_lays_the_one_column_steady_profile_scaled_to_the_bulk_velocity() {
+    // Flume velocity answer m = 0 (the developed start): every fluid layer starts at the
+    // speed of the flume model reduced to one column (`solver::column`), at the case's own
+    // spacing, drag and viscosity, scaled to the answer's Ū (0.25 m/s here) or as it is for
+    // Ū = 0. The profile read back from IPART is the column's steady profile: it balances
+    // the drive exactly in the column, where the power law of the same Ū does not.
+    use sphysics::solver::column::{mean, Column};
+    let text = std::fs::read_to_string(CASE).unwrap();
+    let line = "0.25,2.8             Flume: initial bulk velocity, power-law exponent m";
+    assert!(text.contains(line));
+    let layer_means = |p: &Particles, nb: usize, dx: f64, n: usize| -> Vec<f64> {
+        let (mut s, mut c) = (vec![0.0; n], vec![0usize; n]);
+        for a in nb..p.len() {
+            let k = (p.z[a] / dx).round() as usize;
+            s[k - 1] += p.u[a];
+            c[k - 1] += 1;
+            // One speed per layer, none across or up.
+            assert_eq!((p.v[a], p.w[a]), (0.0, 0.0));
+        }
+        assert!(c.iter().all(|&k| k == c[0]), "equal layers {c:?}");
+        s.iter().zip(&c).map(|(s, &k)| s / k as f64).collect()
+    };
+    let mut profiles = Vec::new();
+    for (u, tag) in [("0.25", "dev_scaled"), ("0", "dev_own"), ("", "power")] {
+        let answer = if u.is_empty() {
+            line.to_string()
+        } else {
+            format!("{u},0                Flume: developed start")
+        };
+        let p = std::env::temp_dir().join(format!("sphysics_{tag}_{}.txt", std::process::id()));
+        std::fs::write(&p, text.replace(line, &answer)).unwrap();
+        let (g, dir) = common::generate_into(&p, Dim::Three, tag);
+        let _ = std::fs::remove_file(&p);
+        let d = &g.indat;
+        let r = d.rough_channel(Path::new("INDAT")).unwrap().unwrap();
+        let column = Column::of_run(d, &r);
+        let back = Particles::read(&dir.join("IPART"), Some(Dim::Three)).unwrap();
+        let u_layers = layer_means(&back, d.nb as usize, d.dx, column.layers);
+        profiles.push((tag, column, u_layers));
+        let _ = std::fs::remove_dir_all(dir);
+    }
+    let steady = profiles[0].1.steady().unwrap();
+    for (tag, column, u) in &profiles {
+        assert_eq!(u.len(), steady.u.len(), "{tag}");
+        let n = u.len() as f64;
+        let want = match *tag {
+            "dev_scaled" => 0.25,
+            "dev_own" => steady.u_bulk,
+            // The power law's U_max = Ū (m + 1)/m gives the continuous depth mean Ū; the
+            // lattice's layers z = k dx, k = 1..N, average more (8 % here, six layers).
+            _ => {
+                let umax = 0.25 * 3.8 / 2.8;
+                (1..=u.len())
+                    .map(|k| umax * (k as f64 * column.dx / column.depth).powf(1.0 / 2.8))
+                    .sum::<f64>()
+                    / n
+            }
+        };
+        // IPART holds eight significant digits.
+        assert!(
+            (mean(u) - want).abs() < 1e-7,
+            "{tag}: Ū {} vs {want}",
+            mean(u)
+        );
+        let scale = want / steady.u_bulk;
+        let worst = u
+            .iter()
+            .zip(&steady.u)
+            .map(|(a, b)| (a - b * scale).abs())
+            .fold(0.0f64, f64::max);
+        if *tag == "power" {
+            // The power law is another profile: its bed layer is faster, its top slower.
+            assert!(worst > 0.01, "power law vs column: {worst}");
+        } else {
+            assert!(worst < 1e-7, "{tag}: {worst}");
+        }
+        if *tag == "dev_own" {
+            // Unscaled, the column resists exactly its drive: a fixed point of the model.
+            assert!((column.resistance(u) - 1.0).abs() < 1e-5);
+        }
+    }
+    // Scaled to 0.25 m/s the resistance goes as Ū²; the power law of the same Ū resists more
+    // (its sheared bed layer), so it decelerates towards the column's Ū.
+    let (scaled, power) = (&profiles[0], &profiles[2]);
+    let ratio = (0.25 / steady.u_bulk).powi(2);
+    assert!((scaled.1.resistance(&scaled.2) / ratio - 1.0).abs() < 0.02);
+    assert!(power.1.resistance(&power.2) > 1.2 * scaled.1.resistance(&scaled.2));
 }

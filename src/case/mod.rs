@@ -178,9 +178,11 @@ pub struct FlumeGeometry {
     pub dx: f64,
     /// Bed slope S0 = tan θ.
     pub slope: f64,
-    /// Initial bulk velocity Ū (m/s) of the power law U = U_max (z/H)^(1/m).
+    /// Initial bulk velocity Ū (m/s) of the power law U = U_max (z/H)^(1/m); with m = 0 the
+    /// bulk velocity the developed profile is scaled to (0: the profile's own).
     pub u_bulk: f64,
-    /// Power-law exponent m (U_max = Ū (m + 1)/m).
+    /// Power-law exponent m (U_max = Ū (m + 1)/m); 0 selects the developed start, the
+    /// steady profile of the flume model reduced to one column ([`crate::solver::column`]).
     pub m: f64,
     /// The roughness layer (None when D or h_d is 0).
     pub roughness: Option<RoughnessSpec>,

@@ -364,7 +364,8 @@ const Q_FLUME_DIMS: &str = "Rough flume: periodic length L, width B, depth H";
 const Q_FLUME_DX: &str = "Rough flume: particle spacing dx";
 const Q_FLUME_SLOPE: &str = "Rough flume: bed slope S0";
 const Q_FLUME_VELOCITY: &str =
-    "Rough flume: initial bulk velocity and power-law exponent m (U = Umax (z/H)^(1/m))";
+    "Rough flume: initial bulk velocity and power-law exponent m (U = Umax (z/H)^(1/m); \
+     0 = developed start)";
 const Q_FLUME_ROUGHNESS: &str =
     "Rough flume: roughness sphere diameter D and crest height h_d (0 0 = smooth bed)";
 const Q_FLUME_DRAG: &str = "Rough flume: drag coefficient Cd, bed/wall ratio k (0 = default), \
@@ -1006,7 +1007,24 @@ impl<'o> Parser<'o> {
                 u_bulk.to_string(),
             ));
         }
-        positive(self, &a.items[1], format!("{Q_FLUME_VELOCITY} [m]"), m)?;
+        // m = 0 selects the developed start: the one-column model's steady profile, which
+        // exists only for a flow driven down a positive slope.
+        if !(m >= 0.0 && m.is_finite()) {
+            return Err(self.reject(
+                &a.items[1],
+                format!("{Q_FLUME_VELOCITY} [m]"),
+                "m > 0 (the power law) or 0 (the developed start)",
+                m.to_string(),
+            ));
+        }
+        if m == 0.0 && slope <= 0.0 {
+            return Err(self.reject(
+                &a.items[1],
+                format!("{Q_FLUME_VELOCITY} [m]"),
+                "m > 0 when S0 ≤ 0 (the developed start, m = 0, needs a positive slope)",
+                format!("0 with S0 = {slope}"),
+            ));
+        }
         let a = self.ask("flume.roughness", &[("D", Kind::Real), ("h_d", Kind::Real)])?;
         let (diameter, h_d) = (a.real(0), a.real(1));
         let roughness = if diameter == 0.0 && h_d == 0.0 {

@@ -6,7 +6,8 @@
 //!   layers above the water (the corners belong to the walls).
 //! * Fluid: a simple cubic lattice at x = (i + ½) dx, y = j dx (1 ≤ j < B/dx),
 //!   z = k dx (1 ≤ k ≤ H/dx), hydrostatic density below the top layer, velocity
-//!   U = U_max (z/H)^(1/m), U_max = Ū (m + 1)/m.
+//!   U = U_max (z/H)^(1/m), U_max = Ū (m + 1)/m, or with m = 0 the one-column model's steady
+//!   profile ([`initial_speeds`]).
 //!
 //! Particle order: bed, left wall, right wall (each x-major, then y, then z), then fluid
 //! (x-major, then y, then z). L, B and H are rounded to whole spacings; the rounded values
@@ -14,6 +15,8 @@
 
 use super::{nint, Builder, Consts};
 use crate::case::FlumeGeometry;
+use crate::io::indat::RoughChannel;
+use crate::solver::column::Column;
 
 /// The lattice of a flume: counts of spacings along x, y and z.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -75,20 +78,59 @@ pub(crate) fn walls(b: &mut Builder, c: &Consts, f: &FlumeGeometry, log: &mut Ve
     ));
 }
 
-/// Places the fluid; returns the level of the top fluid layer (the hydrostatic reference).
-pub(crate) fn fluid(b: &mut Builder, c: &Consts, f: &FlumeGeometry) -> f64 {
+/// The initial streamwise speed of the fluid layers k = 1..=nz (index k − 1).
+///
+/// * m > 0: the power law U_max (z/H)^(1/m), U_max = Ū (m + 1)/m, z = k dx.
+/// * m = 0, the **developed start**: the steady profile of the flume model reduced to one
+///   column at the lattice spacing ([`Column::steady`]: the middle zone's mixing length, the
+///   bed's roughness drag, no side walls), scaled so that its layer mean is Ū, or as it is
+///   when Ū = 0. The column relaxes from the power law over several seconds at the coarse
+///   dx (`examples/flume_column.rs`; compat/flume/REPORT.md, sixteenth session), so a run
+///   started from it spends less of its 3–6 s window developing the profile.
+///
+/// `rough` is the case's rough-channel block ([`super::rough_channel`]) and `nu` the laminar
+/// kinematic viscosity as INDAT holds it; both serve the developed start only. `None` when
+/// the column has no steady profile (no layer, or no drive down the slope: the parser refuses
+/// m = 0 with S0 ≤ 0).
+pub(crate) fn initial_speeds(
+    c: &Consts,
+    f: &FlumeGeometry,
+    rough: Option<&RoughChannel>,
+    nu: f64,
+) -> Option<Vec<f64>> {
+    let dx = c.d[0];
+    let lat = FlumeLattice::of(f);
+    if f.m != 0.0 {
+        let umax = f.u_bulk * (f.m + 1.0) / f.m;
+        let depth = f.l[2];
+        return Some(
+            (1..=lat.nz)
+                .map(|k| umax * (k as f64 * dx / depth).min(1.0).powf(1.0 / f.m))
+                .collect(),
+        );
+    }
+    let column = Column::of_channel(dx, lat.nz.max(0) as usize, nu, rough?);
+    let e = column.steady()?;
+    let scale = if f.u_bulk != 0.0 {
+        f.u_bulk / e.u_bulk
+    } else {
+        1.0
+    };
+    Some(e.u.iter().map(|u| u * scale).collect())
+}
+
+/// Places the fluid with layer speeds `speeds` ([`initial_speeds`]); returns the level of the
+/// top fluid layer (the hydrostatic reference).
+pub(crate) fn fluid(b: &mut Builder, c: &Consts, f: &FlumeGeometry, speeds: &[f64]) -> f64 {
     let dx = c.d[0];
     let lat = FlumeLattice::of(f);
     let ztop = lat.nz as f64 * dx;
-    let umax = f.u_bulk * (f.m + 1.0) / f.m;
-    let depth = f.l[2];
     for i in 0..lat.nx {
         let x = (i as f64 + 0.5) * dx;
         for j in 1..lat.ny {
             let y = j as f64 * dx;
-            for k in 1..=lat.nz {
+            for (k, &u) in (1..=lat.nz).zip(speeds) {
                 let z = k as f64 * dx;
-                let u = umax * (z / depth).min(1.0).powf(1.0 / f.m);
                 let (rho, p) = c.hydrostatic(ztop, z);
                 b.fluid([x, y, z], [u, 0.0, 0.0], rho, p, c.fluid_mass(rho));
             }

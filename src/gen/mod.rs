@@ -672,7 +672,17 @@ pub fn generate(case: &Case) -> Result<Generated> {
         }
         Geometry::Flume(f) => {
             // Every wall and bed particle below the water gets the hydrostatic density.
-            let ztop = flume::fluid(&mut bld, &c, f);
+            let rough = rough_channel(case);
+            let nu = f64::from(case.viscos_val as f32);
+            let speeds = flume::initial_speeds(&c, f, rough.as_ref(), nu).ok_or_else(|| {
+                Error::Unsupported {
+                    location: Location::new(&case.source, 0),
+                    message: "the developed start (flume velocity m = 0): the one-column \
+                              model has no steady profile for this flume"
+                        .to_string(),
+                }
+            })?;
+            let ztop = flume::fluid(&mut bld, &c, f, &speeds);
             let big = f64::MAX;
             (
                 true,

@@ -50,13 +50,19 @@ impl Column {
     /// The column of a run's INDAT and its rough-channel block: the lattice spacing, the
     /// layers of the depth, the drive g_x of the tilted gravity, ν, κ and the roughness.
     pub fn of_run(d: &Indat, r: &RoughChannel) -> Self {
-        let dx = d.dx;
+        let layers = (r.depth / d.dx).round().max(0.0) as usize;
+        Self::of_channel(d.dx, layers, f64::from(d.viscos_val), r)
+    }
+
+    /// The column of a rough-channel block at spacing `dx` with `layers` fluid layers and
+    /// laminar viscosity `nu` (the generator's developed start builds it before INDAT exists).
+    pub fn of_channel(dx: f64, layers: usize, nu: f64, r: &RoughChannel) -> Self {
         Self {
             dx,
-            layers: (r.depth / dx).round().max(0.0) as usize,
+            layers,
             depth: r.depth,
             drive: r.gravity[0],
-            nu: f64::from(d.viscos_val),
+            nu,
             kappa: r.kappa,
             roughness: Roughness::of(r, dx),
         }
