@@ -267,6 +267,20 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
     assert!(sm.u_bulk_std_rel < 0.01, "{sm:?}");
     // The fitted drift over the window stays below 1 %, as the end-to-end change does.
     assert!(sm.u_bulk_trend.abs() < 0.01, "{sm:?}");
+    // The one-column model at this dx (the developed start's profile) settles slower than the
+    // 3D channel: its datum stress carries about 0.4 of the drive where the force on the DBC
+    // bed carries about 0.2 (REPORT.md, sixteenth session; 0.254 against 0.315 m/s when
+    // this test was written). A column built from the wrong records would leave this band.
+    let col = sm.u_bulk_column.expect("a drive down the slope");
+    println!(
+        "stationary U_bulk {:.4} m/s, one-column model {col:.4}",
+        sm.u_bulk
+    );
+    assert!(
+        (0.7..0.95).contains(&(col / sm.u_bulk)),
+        "{col} vs {}",
+        sm.u_bulk
+    );
     // The bed drag recomputed from the frames' particles is the solver's (FLUME_FORCES
     // averages over each interval, the frames sample its ends).
     assert!(

@@ -236,6 +236,11 @@ pub struct Summary {
     /// stationary window has both this and `u_bulk_std_rel` near zero; a steady drift shows
     /// here with its sign, where the standard deviation only says that Ū moved.
     pub u_bulk_trend: f64,
+    /// The steady Ū of the flume model reduced to one column at the run's dx, drag, ν and κ
+    /// ([`crate::solver::column::Column::steady`]; no side walls): the equilibrium the model
+    /// itself sets at this resolution, and the developed start's initial Ū. `None` without a
+    /// drive down the slope.
+    pub u_bulk_column: Option<f64>,
     /// Measured Ū (Table 1), 0 if unknown.
     pub u_bulk_measured: f64,
     /// (Ū − Ū_measured)/Ū_measured.
@@ -724,6 +729,9 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         u_bulk: u_mean,
         u_bulk_std_rel: u_std / u_mean.abs().max(1e-30),
         u_bulk_trend: u_trend,
+        u_bulk_column: crate::solver::column::Column::of_run(&d, &rough)
+            .steady()
+            .map(|e| e.u_bulk),
         u_bulk_measured: rough.u_bulk,
         u_bulk_error: (rough.u_bulk > 0.0).then(|| (u_mean - rough.u_bulk) / rough.u_bulk),
         tau_b,
@@ -938,6 +946,10 @@ impl FlumeStats {
         row(
             "Ū drift over the window (linear fit × window / mean)",
             pct(s.u_bulk_trend),
+        );
+        row(
+            "one-column model's steady Ū at this dx (no side walls; m/s)",
+            s.u_bulk_column.map_or("—".into(), |u| format!("{u:.4}")),
         );
         row("U_max (m/s)", format!("{:.4}", s.u_max));
         row("τ_b (Pa)", format!("{:.3}", s.tau_b));
