@@ -468,21 +468,24 @@ fn every_shipped_flume_case_parses_and_the_coarse_ones_generate_their_documented
             c.transcript = twin.transcript.clone();
             assert_eq!(c, twin, "{name}_c10");
         }
-        // The developed starts (sixteenth session): the c10 case with m = 0 and Ū = 0.
-        let c10 = format!("Flume{n}_coarse_bc3_shift_c10");
-        let twin = sphysics::case::Case::read(&dir.join(format!("{c10}.txt")), &opts).unwrap();
-        let mut c = sphysics::case::Case::read(&dir.join(format!("{c10}_dev.txt")), &opts).unwrap();
-        assert!(c.warnings.is_empty(), "{c10}_dev");
-        match (&mut c.geometry, &twin.geometry) {
-            (Geometry::Flume(f), Geometry::Flume(t)) => {
-                assert_eq!((f.u_bulk, f.m), (0.0, 0.0), "{c10}_dev");
-                (f.u_bulk, f.m) = (t.u_bulk, t.m);
+        // The developed starts (sixteenth session): the c10 cases with m = 0 and Ū = 0.
+        for sps in ["", "_stockSPS"] {
+            let c10 = format!("Flume{n}_coarse{sps}_bc3_shift_c10");
+            let twin = sphysics::case::Case::read(&dir.join(format!("{c10}.txt")), &opts).unwrap();
+            let mut c =
+                sphysics::case::Case::read(&dir.join(format!("{c10}_dev.txt")), &opts).unwrap();
+            assert!(c.warnings.is_empty(), "{c10}_dev");
+            match (&mut c.geometry, &twin.geometry) {
+                (Geometry::Flume(f), Geometry::Flume(t)) => {
+                    assert_eq!((f.u_bulk, f.m), (0.0, 0.0), "{c10}_dev");
+                    (f.u_bulk, f.m) = (t.u_bulk, t.m);
+                }
+                _ => panic!("{c10}_dev: not a flume"),
             }
-            _ => panic!("{c10}_dev: not a flume"),
+            c.source = twin.source.clone();
+            c.transcript = twin.transcript.clone();
+            assert_eq!(c, twin, "{c10}_dev");
         }
-        c.source = twin.source.clone();
-        c.transcript = twin.transcript.clone();
-        assert_eq!(c, twin, "{c10}_dev");
     }
 }
 

@@ -9,8 +9,9 @@
 # FlumeN_coarse_bc3_shift.txt and FlumeN_coarse_stockSPS_bc3_shift.txt), `plain` for the
 # original FlumeN_coarse.txt and its stock twin, `bc3_shift_c10` for the shifting cases at
 # c0 = 10 m/s (half the steps, about 1.2 h per case; the first layer settles on the bed and D1
-# is +6.7 % instead of +3.9 % on condition 1: REPORT.md, fourteenth session); the paper's dx has
-# only `plain`.
+# is +6.7 % instead of +3.9 % on condition 1: REPORT.md, fourteenth session), `bc3_shift_c10_dev`
+# for those with the developed start (the one-column model's steady profile instead of the
+# power law: REPORT.md, sixteenth session); the paper's dx has only `plain`.
 # Results: RUNS_DIR/<case name in lower case>/stats/summary.md (and the CSV/SVG beside it) for
 # each case, the stock-SPS twin too at the coarse dx. At the coarse dx a run takes about
 # 2.1 h on 2 cores (bc3_shift), 1.2 h (bc3_shift_c10), 1.3-1.6 h (plain); at the paper's dx
