@@ -267,6 +267,13 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
     assert!(sm.u_bulk_std_rel < 0.01, "{sm:?}");
     // The fitted drift over the window stays below 1 %, as the end-to-end change does.
     assert!(sm.u_bulk_trend.abs() < 0.01, "{sm:?}");
+    // So does each third of the window, and the thirds' D1 average to the window's (the
+    // rows are evenly spaced and the drive is constant).
+    for u in sm.u_bulk_thirds {
+        assert!((u / sm.u_bulk - 1.0).abs() < 0.01, "{sm:?}");
+    }
+    let d1_mean = sm.d1_thirds.iter().sum::<f64>() / 3.0;
+    assert!((d1_mean - sm.d1).abs() < 2e-3, "{sm:?}");
     // The one-column model at this dx (the developed start's profile) settles slower than the
     // 3D channel: its datum stress carries about 0.4 of the drive where the force on the DBC
     // bed carries about 0.2 (REPORT.md, sixteenth session; 0.254 against 0.315 m/s when

@@ -236,6 +236,12 @@ pub struct Summary {
     /// stationary window has both this and `u_bulk_std_rel` near zero; a steady drift shows
     /// here with its sign, where the standard deviation only says that Ū moved.
     pub u_bulk_trend: f64,
+    /// Ū over the window's first, middle and last third (interval-weighted FLUME_FORCES
+    /// rows, m/s): an overshoot or a late drift that the linear fit averages away shows here.
+    pub u_bulk_thirds: [f64; 3],
+    /// D1 (resistance / drive − 1) over the same thirds: near zero in all three once the flow
+    /// is in equilibrium.
+    pub d1_thirds: [f64; 3],
     /// The steady Ū of the flume model reduced to one column at the run's dx, drag, ν and κ
     /// ([`crate::solver::column::Column::steady`]; no side walls): the equilibrium the model
     /// itself sets at this resolution, and the developed start's initial Ū. `None` without a
@@ -647,6 +653,11 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     let u_std = (ub.iter().map(|u| (u - u_mean).powi(2)).sum::<f64>() / ub.len() as f64).sqrt();
     let tb: Vec<f64> = win.iter().map(|r| r.time).collect();
     let u_trend = linear_slope(&tb, &ub) * (o.to - o.from) / u_mean.abs().max(1e-30);
+    let u_thirds = thirds(&win, o.from, o.to, |r| r.px / r.mass);
+    let resistance_thirds = thirds(&win, o.from, o.to, |r| r.resistance());
+    let drive_thirds = thirds(&win, o.from, o.to, |r| r.drive);
+    let d1_thirds: [f64; 3] =
+        std::array::from_fn(|k| resistance_thirds[k] / drive_thirds[k].abs().max(1e-300) - 1.0);
     // Momentum at the window's start: the last row at or before `from` (or the first row).
     let p_start = ff
         .rows
@@ -729,6 +740,8 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         u_bulk: u_mean,
         u_bulk_std_rel: u_std / u_mean.abs().max(1e-30),
         u_bulk_trend: u_trend,
+        u_bulk_thirds: u_thirds,
+        d1_thirds,
         u_bulk_column: crate::solver::column::Column::of_run(&d, &rough)
             .steady()
             .map(|e| e.u_bulk),
@@ -946,6 +959,18 @@ impl FlumeStats {
         row(
             "Ū drift over the window (linear fit × window / mean)",
             pct(s.u_bulk_trend),
+        );
+        row(
+            "Ū over the window's thirds (m/s); D1 over the thirds",
+            format!(
+                "{:.4} / {:.4} / {:.4}; {} / {} / {}",
+                s.u_bulk_thirds[0],
+                s.u_bulk_thirds[1],
+                s.u_bulk_thirds[2],
+                pct(s.d1_thirds[0]),
+                pct(s.d1_thirds[1]),
+                pct(s.d1_thirds[2])
+            ),
         );
         row(
             "one-column model's steady Ū at this dx (no side walls; m/s)",
@@ -1219,6 +1244,30 @@ impl FlumeStats {
     }
 }
 
+/// Interval-weighted means of `f` over the rows ending in each third of `from`–`to` (a
+/// third without rows reads NaN).
+fn thirds(
+    rows: &[&crate::io::flume_forces::FlumeRow],
+    from: f64,
+    to: f64,
+    f: impl Fn(&crate::io::flume_forces::FlumeRow) -> f64,
+) -> [f64; 3] {
+    let (mut sum, mut weight) = ([0.0; 3], [0.0; 3]);
+    let len = (to - from).max(1e-300);
+    for r in rows {
+        let k = ((3.0 * (r.time - from) / len).ceil() as usize).clamp(1, 3) - 1;
+        sum[k] += f(r) * r.interval;
+        weight[k] += r.interval;
+    }
+    std::array::from_fn(|k| {
+        if weight[k] > 0.0 {
+            sum[k] / weight[k]
+        } else {
+            f64::NAN
+        }
+    })
+}
+
 /// Least-squares slope of `y` against `x` (0 when fewer than two distinct x).
 fn linear_slope(x: &[f64], y: &[f64]) -> f64 {
     let n = x.len().min(y.len());
@@ -1242,6 +1291,42 @@ fn linear_slope(x: &[f64], y: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_thirds_split_an_overshoot_that_the_fit_hides() {
+        use crate::io::flume_forces::FlumeRow;
+        // Ū rises to 0.36 m/s at the middle of a 3–6 s window and falls back as fast: the
+        // linear fit sees nothing, the thirds see the peak.
+        let rows: Vec<FlumeRow> = (1..=30)
+            .map(|i| {
+                let t = 3.0 + 0.1 * f64::from(i);
+                let u = 0.36 - 0.04 * (t - 4.55).abs();
+                FlumeRow {
+                    time: t,
+                    interval: 0.1,
+                    mass: 2.0,
+                    drive: 1.0,
+                    drag_bed: if t <= 4.0 { 0.5 } else { 1.5 },
+                    px: 2.0 * u,
+                    ..FlumeRow::default()
+                }
+            })
+            .collect();
+        let refs: Vec<&FlumeRow> = rows.iter().collect();
+        let u = thirds(&refs, 3.0, 6.0, |r| r.px / r.mass);
+        // Rows 3.1–4.0, 4.1–5.0, 5.1–6.0: means 0.36 − 0.04 × (1.0, 0.25, 1.0).
+        for (got, want) in u.iter().zip([0.32, 0.35, 0.32]) {
+            assert!((got - want).abs() < 1e-9, "{u:?}");
+        }
+        let drag = thirds(&refs, 3.0, 6.0, |r| r.drag_bed);
+        for (got, want) in drag.iter().zip([0.5, 1.5, 1.5]) {
+            assert!((got - want).abs() < 1e-12, "{drag:?}");
+        }
+        let t: Vec<f64> = rows.iter().map(|r| r.time).collect();
+        let ub: Vec<f64> = rows.iter().map(|r| r.px / r.mass).collect();
+        assert!(linear_slope(&t, &ub).abs() < 1e-9);
+        assert!(thirds(&refs, 3.0, 9.0, |r| r.drive)[2].is_nan());
+    }
 
     #[test]
     fn the_drift_is_the_fitted_slope() {
