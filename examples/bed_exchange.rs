@@ -53,7 +53,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             if xa[2] > 3.0 * dx {
                 continue;
             }
-            let (mut w_real, mut w_full) = (0.0, 0.0);
+            let (mut w_real, mut w_full, mut fx) = (0.0, 0.0, 0.0);
+            let t = snap.tau[a] / s.rho[a];
             for &b in &bed {
                 let mut r = xa - s.x[b];
                 r[0] -= length * (r[0] / length).round();
@@ -61,26 +62,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 if r2 >= support2 || r2 == 0.0 {
                     continue;
                 }
-                // F(r) r_z = ∂W/∂z_a; the bed below gives a negative value.
-                let g = -kernel.f(r2.sqrt()) * r[2];
-                w_real += s.m[b] / s.rho[a] * g;
-                w_full += fluid_mass / s.rho[a] * g;
-            }
-            let tau_xz = s.rho[a] * snap.tau[a][(0, 2)];
-            // The x force on the bed from a's stress, τ_a,xj ∂W/∂x_j summed over j.
-            let mut fx = 0.0;
-            for &b in &bed {
-                let mut r = xa - s.x[b];
-                r[0] -= length * (r[0] / length).round();
-                let r2 = r.norm_squared();
-                if r2 >= support2 || r2 == 0.0 {
-                    continue;
-                }
+                // ∇_a W = F(r) r; the bed below gives a negative ∂W/∂z_a.
                 let grad = r * kernel.f(r2.sqrt());
-                let t = snap.tau[a] / s.rho[a];
-                // The bed feels minus the pair's force on a.
+                w_real -= s.m[b] / s.rho[a] * grad[2];
+                w_full -= fluid_mass / s.rho[a] * grad[2];
+                // The x force on the bed from a's stress: minus the pair's force on a,
+                // m_a m_b (τ_a/ρ_a²)_xj ∂W/∂x_j.
                 fx -= s.m[a] * s.m[b] * (t.row(0) * grad)[0];
             }
+            let tau_xz = s.rho[a] * snap.tau[a][(0, 2)];
             rebuilt += fx;
             let layer = (xa[2] / dx).round() as i64;
             if (1..=2).contains(&layer) {
