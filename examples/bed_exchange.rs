@@ -6,7 +6,8 @@
 //! only. Per fluid particle a this prints the bed weight w_a = Σ_b (m_b/ρ_a)(−∂W_ab/∂z) over
 //! the bed particles (the factor that turns the particle's τ_xz into a force per unit of its
 //! volume), with the bed's real masses and with full fluid masses, by layer; and the bed's
-//! SPS force rebuilt as Σ_a V_a τ_a,xz w_a beside the one the solver's pair loop gives
+//! SPS force rebuilt from the frame's per-particle stress, −Σ_a Σ_b m_a m_b (τ_a/ρ_a²)_xj
+//! ∂W_ab/∂x_j (≈ Σ_a V_a τ_a,xz w_a), beside the one the solver's pair loop gives
 //! ([`sphysics::solver::run::boundary_force_split`]). SPHysicsgen gives DBC particles half a
 //! fluid particle's mass (ALGORITHMS.md §24.5), and the flume keeps that convention.
 use nalgebra::SVector;
@@ -28,7 +29,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let kernel = Wendland::new(d.h as f64, 3);
     let support2 = kernel.support2();
     println!(
-        "frame layer n mean_z/dx w_real w_full tau1_xz/tau_b | bed_sps: rebuilt xz, solver (N) | bed area (m2)"
+        "frame layer n mean_z/dx w_real w_full tau_xz/tau_b (1/m for w) | bed_sps: rebuilt, solver (N) | bed area (m2)"
     );
     for f in args {
         let parts = Particles::read(&dir.join(&f), Some(Dim::Three))?;
