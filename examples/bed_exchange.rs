@@ -37,7 +37,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let snap = frame.stress_snapshot();
         let s = &snap.state;
         let nb = s.nb;
-        let length = s.x.iter().map(|x| x[0]).fold(0.0_f64, f64::max) + 0.5 * dx;
+        // The periodic length: the bed columns sit at (i + ½) dx.
+        let length = s.x[..nb].iter().map(|x| x[0]).fold(0.0_f64, f64::max) + 0.5 * dx;
         let bed: Vec<usize> = (0..nb)
             .filter(|&b| s.x[b][1] >= 0.5 * dx && s.x[b][1] <= width - 0.5 * dx)
             .collect();
@@ -89,7 +90,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         for (k, e) in acc.iter().enumerate() {
             let n = e[0].max(1.0);
             println!(
-                "{f} {} {} {:.3} {:.4} {:.4} {:.4} | {:.5e} {:.5e} | {:.4}",
+                "{f} {} {} {:.3} {:.4} {:.4} {:.4} | {:.5e} {:.5e} | {:.4} (L {length:.4} m)",
                 k + 1,
                 e[0],
                 e[1] / n,
