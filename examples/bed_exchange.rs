@@ -25,7 +25,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let rough = d
         .rough_channel(&dir.join("INDAT"))?
         .ok_or("not a rough flume case")?;
+    if d.i_kernel != 5 {
+        return Err(format!(
+            "the case's kernel is {}, this example sums the Wendland (5)",
+            d.i_kernel
+        )
+        .into());
+    }
     let (dx, width) = (d.dx as f64, rough.width);
+    // As `sphysics stats` normalises: ρ0 g (H − h_d) S0.
+    let tau_b = rough.tau_b(f64::from(d.rho0));
     let kernel = Wendland::new(d.h as f64, 3);
     let support2 = kernel.support2();
     println!(
@@ -43,10 +52,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .filter(|&b| s.x[b][1] >= 0.5 * dx && s.x[b][1] <= width - 0.5 * dx)
             .collect();
         let fluid_mass = s.m[nb..].iter().sum::<f64>() / (s.len() - nb) as f64;
-        let tau_b = 1000.0
-            * rough.gravity.iter().map(|g| g * g).sum::<f64>().sqrt()
-            * rough.depth
-            * rough.slope;
         // Layers 1 and 2 (z within ±dx/2 of dx and 2dx).
         let mut acc = [[0.0_f64; 5]; 2];
         let mut rebuilt = 0.0;
@@ -84,8 +89,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 e[4] += tau_xz / tau_b;
             }
         }
-        let split = sphysics::solver::run::boundary_force_split::<3>(&d, &dir, &parts)?
-            .ok_or("not a rough flume case")?;
+        let (split, _) = frame.force_split(&[])?.ok_or("not a rough flume case")?;
         let area = length * (width - dx);
         for (k, e) in acc.iter().enumerate() {
             let n = e[0].max(1.0);
