@@ -54,17 +54,17 @@ def forces_window(path, t0, t1):
     n = len(u)
     mt, mu = sum(t) / n, sum(u) / n
     slope = sum((a - mt) * (b - mu) for a, b in zip(t, u)) / sum((a - mt) ** 2 for a in t)
-    thirds = [[0.0, 0.0, 0.0] for _ in range(3)]
+    # Per third: interval-weighted sums of Ū, resistance, drive, and the intervals themselves.
+    thirds = [[0.0, 0.0, 0.0, 0.0] for _ in range(3)]
     for v in w:
         k = min(max(int(-(-3 * (v[0] - t0) // (t1 - t0))), 1), 3) - 1
         thirds[k][0] += v[1] * v[8] / v[2]
         thirds[k][1] += v[1] * (v[4] + v[5] + v[6] + v[7])
         thirds[k][2] += v[1] * v[3]
-    tot = [sum(v[1] for v in w if min(max(int(-(-3 * (v[0] - t0) // (t1 - t0))), 1), 3) - 1 == k)
-           for k in range(3)]
+        thirds[k][3] += v[1]
     return {
         "drift": slope * (t1 - t0) / mu,
-        "u_thirds": [th[0] / tt for th, tt in zip(thirds, tot)],
+        "u_thirds": [th[0] / th[3] for th in thirds],
         "d1_thirds": [th[1] / th[2] - 1.0 for th in thirds],
     }
 
@@ -77,18 +77,20 @@ def rows(s, cond, ff):
     """(row label, cell) pairs of one run's summary.json (and of its FLUME_FORCES, ff)."""
     t0, t1 = s["window"]
     yl = s.get("wall_share_yang_lim")
-    drift = s.get("u_bulk_trend")
-    if drift is None and ff is not None:
-        drift = ff["drift"]
+    # `sphysics stats` writes these since the seventeenth session; older summaries lack them,
+    # and then the run's FLUME_FORCES gives the same numbers.
+    drift = s.get("u_bulk_trend", ff["drift"] if ff else None)
+    u_thirds = s.get("u_bulk_thirds", ff["u_thirds"] if ff else None)
+    d1_thirds = s.get("d1_thirds", ff["d1_thirds"] if ff else None)
     return [
         ("window (s), frames", "%g–%g, %d" % (t0, t1, s["frames"])),
         ("bulk velocity Ū (m/s), vs Table 1 (target ±5 %)",
          "%.4f (%s)" % (s["u_bulk"], pct(s["u_bulk_error"]))),
         ("Ū drift over the window (linear fit)", pct(drift) if drift is not None else "—"),
         ("Ū (m/s) over the window's thirds (FLUME_FORCES)",
-         " / ".join("%.4f" % x for x in ff["u_thirds"]) if ff else "—"),
+         " / ".join("%.4f" % x for x in u_thirds) if u_thirds else "—"),
         ("D1 over the window's thirds (FLUME_FORCES)",
-         " / ".join(pct(x) for x in ff["d1_thirds"]) if ff else "—"),
+         " / ".join(pct(x) for x in d1_thirds) if d1_thirds else "—"),
         ("centreline U error vs log law (paper %s)" % "/".join(
             "%.2f" % PAPER_U_ERR[c] for c in "1234"),
          "%s (%.2f %%)" % (pct(s["centreline_u_error"], False), PAPER_U_ERR[cond])),
