@@ -70,7 +70,8 @@ def forces_window(path, t0, t1):
 
 
 def pct(x, signed=True):
-    return ("%+.1f %%" if signed else "%.1f %%") % (100.0 * x)
+    """A percentage as the report writes it: one decimal, the minus sign U+2212."""
+    return (("%+.1f %%" if signed else "%.1f %%") % (100.0 * x)).replace("-", "\u2212")
 
 
 def rows(s, cond, ff):
