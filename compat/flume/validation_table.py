@@ -10,7 +10,8 @@ window their summary.json names. With --runs it reads the same eight runs from t
 `compat/flume/run_condition.sh N coarse RUNS_DIR bc3_shift_c10` writes
 (RUNS_DIR/flumeN_coarse[_stocksps]_bc3_shift_c10/stats). LABEL=STATS_DIR pairs add columns
 (LABEL starts with the condition number, e.g. `1cd0.53=runs/x/stats`); the run's
-FLUME_FORCES is read from the stats folder's parent.
+FLUME_FORCES is read from the stats folder's parent, only for summaries that lack the drift
+and the thirds.
 Every number printed comes from a summary.json that `sphysics stats` wrote; the paper's
 numbers are ROUGH_CHANNEL_MODEL.md §7's. No third-party modules."""
 import json
@@ -137,8 +138,10 @@ def main(argv):
         except (OSError, ValueError) as e:
             sys.exit("%s: %s" % (path, e))
         t0, t1 = s["window"]
-        ff = forces_window(os.path.join(os.path.dirname(os.path.normpath(d)), "FLUME_FORCES"),
-                           t0, t1)
+        ff = None
+        if any(k not in s for k in ("u_bulk_trend", "u_bulk_thirds", "d1_thirds")):
+            ff = forces_window(os.path.join(os.path.dirname(os.path.normpath(d)), "FLUME_FORCES"),
+                               t0, t1)
         cols.append(("%s %s" % (cond, model), rows(s, cond, ff)))
     labels = [r for r, _ in cols[0][1]]
     print("| condition, model | " + " | ".join(c for c, _ in cols) + " |")
