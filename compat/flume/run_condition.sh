@@ -21,6 +21,11 @@
 # replaced (the shipped cases have 0.45; REPORT.md "C_d calibration": 0.53 holds condition 1's
 # Ū in a restart, but from t = 0 moves it by 2 % only, thirteenth session): the edited case is
 # written beside the run as <case>_cd<CD>.txt and the run goes to <case>_cd<CD>/.
+#
+# DX=0.0072857142857 compat/flume/run_condition.sh 4 ... replaces the particle spacing answer
+# the same way (here H/dx = 14 instead of the coarse 12: REPORT.md, twenty-fourth session;
+# the cost grows as dx^-4, about 1.85 x the coarse case's there); with CD too, both are
+# replaced and the case is <case>_cd<CD>_dx<DX>.txt.
 set -euo pipefail
 n=${1:?condition 1-4}
 res=${2:-coarse}
@@ -40,6 +45,20 @@ for v in "${variants[@]}"; do
         grep -q "Flume: Cd" "$case_file" || { echo "no C_d line in $case_file" >&2; exit 1; }
         sed -E "s/^[^,[:space:]]+(,[^[:space:]]*[[:space:]]+Flume: Cd)/$CD\1/" "$case_file" \
             > "$runs/$v.txt"
+        case_file="$runs/$v.txt"
+    fi
+    if [ -n "${DX:-}" ]; then
+        line=$(grep "Flume: particle spacing dx" "$case_file") \
+            || { echo "no dx line in $case_file" >&2; exit 1; }
+        depth=$(grep "Flume: periodic length" "$case_file" | awk '{print $1}' | cut -d, -f3)
+        was=$(echo "$line" | awk '{print $1}')
+        new=$(awk -v h="$depth" -v d="$DX" 'BEGIN { printf "%.1f", h / d }')
+        old=$(awk -v h="$depth" -v d="$was" 'BEGIN { printf "%.1f", h / d }')
+        how=$(awk -v a="$DX" -v b="$was" 'BEGIN { print (a < b ? "finer" : "coarser") }')
+        src=$case_file
+        v="${v}_dx$DX"
+        sed -E "s/^[^[:space:]]+( +Flume: particle spacing dx).*/$DX\1 (H\/dx = $new, $how than the coarse $old)/" \
+            "$src" > "$runs/$v.txt"
         case_file="$runs/$v.txt"
     fi
     dir="$runs/$(echo "$v" | tr '[:upper:]' '[:lower:]')"
