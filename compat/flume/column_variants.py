@@ -3,7 +3,7 @@
 flume model's bulk velocity independent of the lattice? (REPORT.md, "The model's own
 resolution dependence", twenty-fourth session.)
 
-    compat/flume/column_variants.py [--cd 0.53]
+    compat/flume/column_variants.py [--cd 0.53] [--datum-scale F]
 
 A replica of `solver::column`'s steady solve (layers j = 1..N at z = j dx, U_0 = 0 at the
 datum, stress (nu + l^2 |G|) G at the interfaces with l = kappa z sqrt(1 - z/H), the layer drag
@@ -20,6 +20,9 @@ Per condition and lattice it prints the steady U_bulk of
            between (0, 0) and the layers (z_j, U_j), integrated against the cap's chord over
            the layer's cell (fixed-point iteration on the weights);
   both     the two together.
+With --datum-scale F the datum stress of every column is F times the model's (F = 0.2 puts
+the datum's share of the drive near the 0.20 the DBC bed carries in the 3D runs; REPORT.md,
+"Condition 4 in 3D at H/dx = 14").
 The case parameters are read from legacy_inputs/flume/FlumeN_coarse_bc3_shift_c10.txt and
 FlumeN_paper.txt. No third-party modules."""
 import math
@@ -45,7 +48,7 @@ def answer(path, label):
 class Column:
     """The steady column of one condition on one lattice (see the module text)."""
 
-    def __init__(self, case, dx, c_d, z0=None, cap_velocity=False):
+    def __init__(self, case, dx, c_d, z0=None, cap_velocity=False, datum_scale=1.0):
         self.depth = case["depth"]
         self.dx = dx
         self.n = int(round(self.depth / dx))
@@ -56,6 +59,7 @@ class Column:
         self.planar = 0.5 * math.sqrt(3.0) * case["diameter"] ** 2
         self.z0 = z0
         self.cap_velocity = cap_velocity
+        self.datum_scale = datum_scale
         self.weights = None
 
     def chord_integral(self, a, b):
@@ -82,6 +86,8 @@ class Column:
         return 0.5 * self.c_d * a * u * abs(u)
 
     def gradient(self, j, tau):
+        if j == 0:
+            tau /= self.datum_scale
         a = abs(tau)
         if j == 0 and self.z0 is not None:
             g = math.sqrt(a) * math.log(self.dx / self.z0) / (self.kappa * self.dx)
@@ -154,11 +160,15 @@ class Column:
 
 def main():
     args = sys.argv[1:]
-    c_d = 0.53
-    if args[:1] == ["--cd"] and len(args) == 2:
-        c_d = float(args[1])
-    elif args:
-        sys.exit(__doc__)
+    c_d, scale = 0.53, 1.0
+    while args:
+        flag = args.pop(0)
+        if flag == "--cd" and args:
+            c_d = float(args.pop(0))
+        elif flag == "--datum-scale" and args:
+            scale = float(args.pop(0))
+        else:
+            sys.exit(__doc__)
     print("| condition | H/dx | model Ū (vs Table 1) | datum: log-law datum stress | drag: drag at the"
           " cap's own velocity | both |")
     print("|---|---|---|---|---|---|")
@@ -180,10 +190,11 @@ def main():
         for lat in lattices:
             dx = (answer(path, "Flume: particle spacing dx")[0] if lat == "coarse"
                   else dx_p if lat == "paper" else case["depth"] / lat)
-            row = [Column(case, dx, c_d).steady()[0],
-                   Column(case, dx, c_d, z0=z0).steady()[0],
-                   Column(case, dx, c_d, cap_velocity=True).steady()[0],
-                   Column(case, dx, c_d, z0=z0, cap_velocity=True).steady()[0]]
+            row = [Column(case, dx, c_d, datum_scale=scale).steady()[0],
+                   Column(case, dx, c_d, z0=z0, datum_scale=scale).steady()[0],
+                   Column(case, dx, c_d, cap_velocity=True, datum_scale=scale).steady()[0],
+                   Column(case, dx, c_d, z0=z0, cap_velocity=True,
+                          datum_scale=scale).steady()[0]]
             print("| %d | %.1f | %s |" % (n, case["depth"] / dx, " | ".join(cell(u) for u in row)))
 
 
