@@ -2,12 +2,13 @@
 """The first fluid layer of flume runs from their PART frames: its speed and the bed drag in the
 middle half of the width (REPORT.md, "Condition 4 in 3D at H/dx = 14", twenty-fourth session).
 
-    compat/flume/first_layer.py RUN_DIR [RUN_DIR ...] [--every 3]
+    compat/flume/first_layer.py RUN_DIR [RUN_DIR ...] [--every 3] [--to T]
 
 For each run folder (INDAT and PART_nnnn, as `sphysics case` leaves them) it reads the case
 through `sphysics info` (nb, dx, the width, C_d, D, h_d) and every `--every`-th PART frame, and
-averages over the frames, for the fluid in the middle half of the width (|y - B/2| < B/4, all
-of it in the bed subregion): the first layer's mean streamwise speed U_1 (particles with
+averages over those frames up to time T (default: all; the times `sphysics info` lists), for
+the fluid in the middle half of the width (|y - B/2| < B/4, all of it in the bed subregion):
+the first layer's mean streamwise speed U_1 (particles with
 round(z/dx) = 1), the share of those within the drag's reach (z < h_d + dx/2), and the bed
 drag per bed area, the sum of m 1/2 C_d a_f(z) |u_t| u over the particles within reach with
 a_f the layer-cell average the solver uses (`Roughness::particle_density`, sampling 1),
@@ -35,7 +36,9 @@ def case_of(folder):
         if not m:
             sys.exit("%s: no '%s' in `sphysics info`" % (folder, pattern))
         return float(m.group(1))
-    return {"nb": int(num(r"\bnb = (\d+)")), "dx": num(r"\bdx = (\S+)"),
+    times = {name: float(t) for name, t in
+             re.findall(r"^\s*(PART_\d+)\s+rows = \d+\s+time = (\S+)", out, re.M)}
+    return {"times": times, "nb": int(num(r"\bnb = (\d+)")), "dx": num(r"\bdx = (\S+)"),
             "length": num(r"vlx = (\S+)"), "width": num(r"rough channel: .*?\bB = (\S+)"),
             "gx": num(r"rough channel: g = \((\S+),"), "depth": num(r"rough channel: .*?\bH = (\S+)"),
             "diameter": num(r"rough channel: .*?\bD = (\S+)"),
@@ -66,11 +69,18 @@ def density(c, s):
 
 def main():
     args = sys.argv[1:]
-    every = 3
-    if "--every" in args:
-        i = args.index("--every")
-        every = int(args[i + 1])
-        del args[i:i + 2]
+    every, t_end = 3, math.inf
+    for flag in ("--every", "--to"):
+        if flag in args:
+            i = args.index(flag)
+            if i + 1 >= len(args):
+                sys.exit(__doc__)
+            value = args[i + 1]
+            del args[i:i + 2]
+            if flag == "--every":
+                every = int(value)
+            else:
+                t_end = float(value)
     if not args:
         sys.exit(__doc__)
     print("| run | dx (mm) | frames | U_1, middle half (m/s) | first layer within the drag's reach"
@@ -80,7 +90,8 @@ def main():
         c = case_of(folder)
         dx, width = c["dx"], c["width"]
         reach = c["h_d"] + 0.5 * dx
-        frames = sorted(glob.glob(os.path.join(folder, "PART_*")))[every - 1::every]
+        frames = [f for f in sorted(glob.glob(os.path.join(folder, "PART_*")))
+                  if c["times"].get(os.path.basename(f), math.inf) <= t_end][every - 1::every]
         u1_sum = u1_n = inside = 0.0
         drag = 0.0
         for f in frames:
