@@ -23,6 +23,8 @@ import subprocess
 import sys
 import tempfile
 
+from validation_table import pct
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 BIN = os.path.join(ROOT, "target", "release", "sphysics")
@@ -77,11 +79,6 @@ def column(folder):
     window = [float(r[1]) for r in rows if 3.0 - 1e-9 <= float(r[0]) <= 6.0 + 1e-9]
     return (float(steady.group(1)), float(steady.group(2)),
             float(cd.group(1)) if cd else None, sum(window) / len(window))
-
-
-def pct(x):
-    """A signed percentage with the typographic minus, as REPORT.md writes them."""
-    return ("%+.1f %%" % (100 * x)).replace("-", "−")
 
 
 def main():

@@ -29,6 +29,8 @@ import math
 import os
 import sys
 
+from validation_table import pct
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 G = 9.810000419616699  # SPHysics' g = 9.81 in single precision, as the generator tilts it
@@ -43,6 +45,26 @@ def answer(path, label):
         if label in line:
             return [float(x) for x in line.split()[0].split(",")]
     sys.exit("no '%s' line in %s" % (label, path))
+
+
+def chord_integral(r, h_d, a, b):
+    """The exposed cap's chord (sphere radius r, crest h_d above the datum) integrated over
+    a <= s <= b, clipped to the cap (`Roughness::chord_integral`)."""
+    a, b = max(a, 0.0), min(b, h_d)
+    if b <= a:
+        return 0.0
+    sc = h_d - r
+
+    def f(s):
+        t = min(max(s - sc, -r), r)
+        return t * math.sqrt(max(r * r - t * t, 0.0)) + r * r * math.asin(t / r)
+    return f(b) - f(a)
+
+
+def layer_cell(dx, s):
+    """The drag cell of a particle at height s: s +- dx/2, the first one reaching down to the
+    datum (`Roughness::particle_density`, sampling 1)."""
+    return (0.0 if s < 1.5 * dx else s - 0.5 * dx), s + 0.5 * dx
 
 
 class Column:
@@ -63,19 +85,10 @@ class Column:
         self.weights = None
 
     def chord_integral(self, a, b):
-        a, b = max(a, 0.0), min(b, self.h_d)
-        if b <= a:
-            return 0.0
-        r, sc = self.r, self.h_d - self.r
-
-        def f(s):
-            t = min(max(s - sc, -r), r)
-            return t * math.sqrt(max(r * r - t * t, 0.0)) + r * r * math.asin(t / r)
-        return f(b) - f(a)
+        return chord_integral(self.r, self.h_d, a, b)
 
     def cell(self, j):
-        z = j * self.dx
-        return (0.0 if z < 1.5 * self.dx else z - 0.5 * self.dx), z + 0.5 * self.dx
+        return layer_cell(self.dx, j * self.dx)
 
     def density(self, j):
         lo, hi = self.cell(j)
@@ -186,7 +199,7 @@ def main():
         z0 = dx_p * math.exp(-2.0 / math.sqrt(1.0 - dx_p / (2.0 * case["depth"])))
 
         def cell(u):
-            return "%.4f (%s)" % (u, ("%+.1f %%" % (100 * (u / measured - 1))).replace("-", "−"))
+            return "%.4f (%s)" % (u, pct(u / measured - 1))
         for lat in lattices:
             dx = (answer(path, "Flume: particle spacing dx")[0] if lat == "coarse"
                   else dx_p if lat == "paper" else case["depth"] / lat)

@@ -21,6 +21,8 @@ import re
 import subprocess
 import sys
 
+from column_variants import chord_integral, layer_cell
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 BIN = os.environ.get("SPHYSICS", os.path.join(ROOT, "target", "release", "sphysics"))
@@ -46,25 +48,11 @@ def case_of(folder):
             "c_d": num(r"rough channel: .*?\bCd = (\S+)")}
 
 
-def chord_integral(c, a, b):
-    """The cap's chord integrated over a <= s <= b (clipped to the cap), as the solver has it."""
-    a, b = max(a, 0.0), min(b, c["h_d"])
-    if b <= a:
-        return 0.0
-    r = 0.5 * c["diameter"]
-    sc = c["h_d"] - r
-
-    def f(s):
-        t = min(max(s - sc, -r), r)
-        return t * math.sqrt(max(r * r - t * t, 0.0)) + r * r * math.asin(t / r)
-    return f(b) - f(a)
-
-
 def density(c, s):
     """a_f averaged over the particle's layer cell (the first cell reaches down to the datum)."""
-    dx = c["dx"]
-    lo = 0.0 if s < 1.5 * dx else s - 0.5 * dx
-    return chord_integral(c, lo, s + 0.5 * dx) / (0.5 * math.sqrt(3.0) * c["diameter"] ** 2 * dx)
+    lo, hi = layer_cell(c["dx"], s)
+    return (chord_integral(0.5 * c["diameter"], c["h_d"], lo, hi)
+            / (0.5 * math.sqrt(3.0) * c["diameter"] ** 2 * c["dx"]))
 
 
 def main():

@@ -55,10 +55,9 @@ for v in "${variants[@]}"; do
         new=$(awk -v h="$depth" -v d="$DX" 'BEGIN { printf "%.1f", h / d }')
         old=$(awk -v h="$depth" -v d="$was" 'BEGIN { printf "%.1f", h / d }')
         how=$(awk -v a="$DX" -v b="$was" 'BEGIN { print (a < b ? "finer" : "coarser") }')
-        src=$case_file
         v="${v}_dx$DX"
         sed -E "s/^[^[:space:]]+( +Flume: particle spacing dx).*/$DX\1 (H\/dx = $new, $how than the coarse $old)/" \
-            "$src" > "$runs/$v.txt"
+            "$case_file" > "$runs/$v.txt"
         case_file="$runs/$v.txt"
     fi
     dir="$runs/$(echo "$v" | tr '[:upper:]' '[:lower:]')"
