@@ -1019,3 +1019,62 @@ fn developed_start_lays_the_one_column_steady_profile_scaled_to_the_bulk_velocit
     assert!((scaled.1.resistance(&scaled.2) / ratio - 1.0).abs() < 0.02);
     assert!(power.1.resistance(&power.2) > 1.2 * scaled.1.resistance(&scaled.2));
 }
+
+#[test]
+fn sampling_2_reaches_indat_and_charges_only_the_first_layer_at_the_caps_velocity() {
+    // The drag sampling answer 2 (twenty-fifth session): the case reads, INDAT carries 2, the
+    // run's roughness has the profile weight, and in the flume model reduced to one column
+    // only the first layer's drag changes — by the cap's mean of (s/z_1)² against its chord,
+    // computed here by quadrature — so the steady column runs faster than with sampling 1.
+    use sphysics::solver::column::Column;
+    use sphysics::solver::rough::Roughness;
+    let text = std::fs::read_to_string(CASE).unwrap();
+    let line = "0.45,0,0,1           Flume: Cd";
+    assert!(text.contains(line));
+    let mut columns = Vec::new();
+    for code in [1, 2] {
+        let p = std::env::temp_dir().join(format!("sphysics_s{code}_{}.txt", std::process::id()));
+        std::fs::write(
+            &p,
+            text.replace(line, &format!("0.45,0,0,{code}           Flume: Cd")),
+        )
+        .unwrap();
+        let (g, dir) = common::generate_into(&p, Dim::Three, &format!("sampling{code}"));
+        let back = Indat::read(&dir.join("INDAT")).unwrap();
+        let r = back.rough_channel(&dir.join("INDAT")).unwrap().unwrap();
+        assert_eq!(r.sampling, code);
+        assert_eq!(
+            back.rough_channel(Path::new("INDAT")).unwrap(),
+            g.indat.rough_channel(Path::new("INDAT")).unwrap()
+        );
+        let rg = Roughness::of(&r, back.dx).unwrap();
+        assert_eq!(rg.profile, code == 2);
+        columns.push(Column::of_run(&back, &r));
+        let _ = std::fs::remove_dir_all(dir);
+        let _ = std::fs::remove_file(p);
+    }
+    let (c1, c2) = (&columns[0], &columns[1]);
+    let rg = c2.roughness.unwrap();
+    let (dx, h_d) = (c2.dx, rg.h_d);
+    // The first layer's cell [0, 1.5 dx] with the particle at dx: weight (s/dx)² below it.
+    let n = 100_000;
+    let ds = (1.5 * dx).min(h_d) / n as f64;
+    let (mut plain, mut weighted) = (0.0, 0.0);
+    for i in 0..n {
+        let s = (i as f64 + 0.5) * ds;
+        plain += rg.chord(s) * ds;
+        weighted += rg.chord(s) * (s / dx).min(1.0).powi(2) * ds;
+    }
+    let u = 0.2;
+    let ratio = c2.drag(1, u) / c1.drag(1, u);
+    assert!((ratio / (weighted / plain) - 1.0).abs() < 1e-6, "{ratio}");
+    assert!(
+        ratio < 0.9,
+        "the cap below the first particle is slower: {ratio}"
+    );
+    for j in 2..=c1.layers {
+        assert_eq!(c1.drag(j, u), c2.drag(j, u), "layer {j}");
+    }
+    let (e1, e2) = (c1.steady().unwrap(), c2.steady().unwrap());
+    assert!(e2.u_bulk > e1.u_bulk && e2.drag_share < e1.drag_share);
+}

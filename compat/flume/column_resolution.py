@@ -3,7 +3,7 @@
 `examples/flume_column.rs`) of each Table-1 condition at C_d 0.53 on lattices from the coarse
 dx to the paper's, beside the 3D runs' 3-6 s bulk velocity where one was run.
 
-    compat/flume/column_resolution.py [--cd 0.53] [--keep DIR]
+    compat/flume/column_resolution.py [--cd 0.53] [--sampling 1|2] [--keep DIR]
 
 For every (condition, H/dx) it writes the shipped case
 legacy_inputs/flume/FlumeN_coarse_bc3_shift_c10.txt with the C_d answer and the dx answer
@@ -15,7 +15,10 @@ window `sphysics stats` averages), the C_d whose steady column gives Table 1's U
 the 3D run's 3-6 s U_bulk from the stored summary.json named in RUNS_3D. Needs
 target/release/sphysics and target/release/examples/flume_column (built when missing); the
 generated folders go to a temporary directory (about 1 GB at the paper's dx of condition 2,
-removed row by row) unless --keep names one. No third-party modules."""
+removed row by row) unless --keep names one. --sampling 2 sets the drag sampling answer (the
+fourth item of the C_d line) to 2, the first layer's drag at the cap's own velocity
+(REPORT.md, twenty-fifth session), and takes the 3D runs from RUNS_3D_S2. No third-party
+modules."""
 import json
 import os
 import re
@@ -50,6 +53,11 @@ RUNS_3D = {
     (4, 14): "cond4_coarse_bc3_shift_c10/dx14_from_t0_cd053/stats_3-6",
 }
 
+# The same with the drag sampling answer 2 (twenty-fifth session).
+RUNS_3D_S2 = {
+    (4, "coarse"): "cond4_coarse_bc3_shift_c10/s2_from_t0_cd053/stats_3-6",
+}
+
 
 def answer(text, label):
     """The first field of the case-file line whose comment contains `label`."""
@@ -65,6 +73,15 @@ def replace(text, label, value):
     out, n = pat.subn(lambda m: value + (m.group(1) or "") + m.group(2), text, count=1)
     if n != 1:
         sys.exit("no '%s' line to replace" % label)
+    return out
+
+
+def set_sampling(text, value):
+    """The case file with the fourth item (the drag sampling) of the C_d line replaced."""
+    pat = re.compile(r"^([^,\s]+,[^,\s]+,[^,\s]+,)[^,\s]+(\s+Flume: Cd)", re.M)
+    out, n = pat.subn(lambda m: m.group(1) + value + m.group(2), text, count=1)
+    if n != 1:
+        sys.exit("no C_d line with four items to replace")
     return out
 
 
@@ -84,11 +101,14 @@ def column(folder):
 def main():
     args = sys.argv[1:]
     cd = "0.53"
+    sampling = "1"
     keep = None
     while args:
         a = args.pop(0)
         if a == "--cd":
             cd = args.pop(0)
+        elif a == "--sampling":
+            sampling = args.pop(0)
         elif a == "--keep":
             keep = args.pop(0)
         else:
@@ -117,6 +137,7 @@ def main():
                 dx = depth / lat
             text = replace(base, "Flume: Cd", cd)
             text = replace(text, "Flume: particle spacing dx", repr(dx))
+            text = set_sampling(text, sampling)
             name = "cond%d_%s" % (n, lat)
             folder = os.path.join(work, name)
             os.makedirs(folder, exist_ok=True)
@@ -130,7 +151,8 @@ def main():
                     os.remove(os.path.join(folder, f))
                 os.rmdir(folder)
                 os.remove(case)
-            run = RUNS_3D.get((n, lat))
+            run = (RUNS_3D if sampling == "1" else RUNS_3D_S2 if sampling == "2" else {}).get(
+                (n, lat))
             path = os.path.join(HERE, run, "summary.json") if run else None
             if path and os.path.exists(path):
                 s = json.load(open(path))

@@ -11,7 +11,8 @@ the fluid in the middle half of the width (|y - B/2| < B/4, all of it in the bed
 the first layer's mean streamwise speed U_1 (particles with
 round(z/dx) = 1), the share of those within the drag's reach (z < h_d + dx/2), and the bed
 drag per bed area, the sum of m 1/2 C_d a_f(z) |u_t| u over the particles within reach with
-a_f the layer-cell average the solver uses (`Roughness::particle_density`, sampling 1),
+a_f the layer-cell average the solver uses (`Roughness::particle_density`, sampling 1; with
+the run's sampling 2, the first cell's chord weighted by min(s/z, 1)^2, here by quadrature),
 divided by the middle half's bed area and by rho0 g S0 H (the drive per bed area). The datum
 is z = 0, the DBC bed's top layer. Needs target/release/sphysics; no third-party modules."""
 import glob
@@ -45,14 +46,25 @@ def case_of(folder):
             "gx": num(r"rough channel: g = \((\S+),"), "depth": num(r"rough channel: .*?\bH = (\S+)"),
             "diameter": num(r"rough channel: .*?\bD = (\S+)"),
             "h_d": num(r"rough channel: .*?\bh_d = (\S+)"),
-            "c_d": num(r"rough channel: .*?\bCd = (\S+)")}
+            "c_d": num(r"rough channel: .*?\bCd = (\S+)"),
+            "sampling": int(num(r"rough channel: .*?\bsampling = (\d+)"))}
 
 
 def density(c, s):
-    """a_f averaged over the particle's layer cell (the first cell reaches down to the datum)."""
+    """a_f averaged over the particle's layer cell (the first cell reaches down to the datum);
+    with sampling 2 the first cell's chord weighted by (u(s)/u_p)^2 = min(s/z_p, 1)^2."""
     lo, hi = layer_cell(c["dx"], s)
-    return (chord_integral(0.5 * c["diameter"], c["h_d"], lo, hi)
-            / (0.5 * math.sqrt(3.0) * c["diameter"] ** 2 * c["dx"]))
+    r, h_d = 0.5 * c["diameter"], c["h_d"]
+    if c["sampling"] == 2 and lo == 0.0:
+        n = 64
+        top = min(s, h_d)
+        step = top / n
+        below = sum(chord_integral(r, h_d, k * step, (k + 1) * step) * (((k + 0.5) * step) / s) ** 2
+                    for k in range(n))
+        total = below + chord_integral(r, h_d, top, hi)
+    else:
+        total = chord_integral(r, h_d, lo, hi)
+    return total / (0.5 * math.sqrt(3.0) * c["diameter"] ** 2 * c["dx"])
 
 
 def main():

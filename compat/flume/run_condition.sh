@@ -26,6 +26,11 @@
 # the same way (here H/dx = 14 instead of the coarse 12: REPORT.md, twenty-fourth session;
 # the cost grows as dx^-4, about 1.85 x the coarse case's there); with CD too, both are
 # replaced and the case is <case>_cd<CD>_dx<DX>.txt.
+#
+# SAMPLING=2 compat/flume/run_condition.sh N ... replaces the drag sampling answer (the
+# fourth item of the C_d line; the shipped cases have 1, the layer average) the same way:
+# 2 charges the first layer's drag at the cap's own velocity (REPORT.md, twenty-fifth
+# session); the case is <case>[_cd<CD>][_dx<DX>]_s<SAMPLING>.txt.
 set -euo pipefail
 n=${1:?condition 1-4}
 res=${2:-coarse}
@@ -57,6 +62,13 @@ for v in "${variants[@]}"; do
         how=$(awk -v a="$DX" -v b="$was" 'BEGIN { print (a < b ? "finer" : "coarser") }')
         v="${v}_dx$DX"
         sed -E "s/^[^[:space:]]+( +Flume: particle spacing dx).*/$DX\1 (H\/dx = $new, $how than the coarse $old)/" \
+            "$case_file" > "$runs/$v.txt"
+        case_file="$runs/$v.txt"
+    fi
+    if [ -n "${SAMPLING:-}" ]; then
+        grep -q "Flume: Cd" "$case_file" || { echo "no C_d line in $case_file" >&2; exit 1; }
+        v="${v}_s$SAMPLING"
+        sed -E "s/^([^,]+,[^,]+,[^,]+,)[^[:space:]]+([[:space:]]+Flume: Cd)/\1$SAMPLING\2/; s/sampling \(1 = layer average\)/sampling (SAMPLING=$SAMPLING)/" \
             "$case_file" > "$runs/$v.txt"
         case_file="$runs/$v.txt"
     fi

@@ -203,7 +203,8 @@ pub struct RoughnessSpec {
     pub k: f64,
     /// 0 default, 1 full speed (B1), 2 resolved spheres (B2), 3 no wall drag (B3).
     pub variant: i32,
-    /// 0 a_f sampled at the particle, 1 averaged over its layer (dx).
+    /// 0 a_f sampled at the particle, 1 averaged over its layer (dx), 2 that average with the
+    /// first layer at the cap's own velocity.
     pub sampling: i32,
 }
 

@@ -370,7 +370,8 @@ const Q_FLUME_ROUGHNESS: &str =
     "Rough flume: roughness sphere diameter D and crest height h_d (0 0 = smooth bed)";
 const Q_FLUME_DRAG: &str = "Rough flume: drag coefficient Cd, bed/wall ratio k (0 = default), \
                             drag variant (0 default, 1 full speed, 2 resolved, 3 no wall drag), \
-                            sampling (0 at the particle, 1 layer average)";
+                            sampling (0 at the particle, 1 layer average, 2 layer average with the \
+                            first layer at the cap's own velocity)";
 const Q_FLUME_REFERENCE: &str = "Rough flume: measured datum y0, bulk velocity, shear \
                                  velocity u*, roughness ks (0 = unknown)";
 
@@ -1054,11 +1055,11 @@ impl<'o> Parser<'o> {
                 ],
             )?;
             let sampling = a.int(3);
-            if sampling != 0 && sampling != 1 {
+            if !(0..=2).contains(&sampling) {
                 return Err(self.reject(
                     &a.items[3],
                     format!("{Q_FLUME_DRAG} [sampling]"),
-                    "0 or 1",
+                    "0, 1 or 2",
                     sampling.to_string(),
                 ));
             }

@@ -245,7 +245,9 @@ pub struct RoughChannel {
     pub u_star: f64,
     /// Nikuradse roughness k_s of the log-law fit (m), 0 if unknown.
     pub k_s: f64,
-    /// Drag sampling: 0 a_f at the particle, 1 a_f averaged over the particle's layer.
+    /// Drag sampling: 0 a_f at the particle, 1 a_f averaged over the particle's layer, 2 that
+    /// average with the first layer's drag at the cap's own velocity
+    /// ([`crate::solver::rough::Roughness::profile`]).
     pub sampling: i32,
     /// Density of the dynamic boundary particles: 0 continuity clamped at ρ0 (SPHysics' DBC),
     /// 1 the continuity equation's exact integral over the fluid neighbours' positions
@@ -451,7 +453,7 @@ impl Indat {
             u_bulk: v[15],
             u_star: v[16],
             k_s: v[17],
-            sampling: int(18, 0..=1)?,
+            sampling: int(18, 0..=2)?,
             wall_density: if v.len() > 19 { int(19, 0..=1)? } else { 0 },
             shift_a: v.get(20).copied().unwrap_or(0.0),
             shift_cap: v.get(21).copied().unwrap_or(0.0),

@@ -280,6 +280,7 @@ mod tests {
                 k: 1.9,
                 variant: DragVariant::default(),
                 cell: dx,
+                profile: false,
             }),
         }
     }

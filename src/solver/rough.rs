@@ -167,6 +167,12 @@ pub struct Roughness {
     /// layers' sum is ∫₀^{h_d} a_f ds = A_d/A_τ at any resolution (a *choice*: with dx ≳ h_d the
     /// point sample misses most of the layer, or all of it when dx > h_d).
     pub cell: f64,
+    /// With `cell` set: charge the first layer's drag (cells reaching down to the datum) at the
+    /// cap's own velocity, u(s) = u_p · min(s/s_p, 1) linear from zero at the datum to the
+    /// particle's velocity u_p at its height s_p, instead of at u_p over the whole cap
+    /// (`sampling` 2; a *choice* of sphysics-rs, not the paper's: compat/flume/REPORT.md,
+    /// twenty-fifth session). Higher layers keep the layer average.
+    pub profile: bool,
 }
 
 impl Roughness {
@@ -181,7 +187,8 @@ impl Roughness {
             // The code is checked when the block is read; an unknown one falls back to the
             // default rather than panicking here.
             variant: DragVariant::from_code(r.drag).unwrap_or_default(),
-            cell: if r.sampling == 1 { dx } else { 0.0 },
+            cell: if r.sampling >= 1 { dx } else { 0.0 },
+            profile: r.sampling == 2,
         })
     }
 
@@ -215,13 +222,43 @@ impl Roughness {
         f(b) - f(a)
     }
 
+    /// ∫_a^b c(s) s² ds over the exposed cap (clipped to 0 ≤ s ≤ h_d), in closed form.
+    pub fn chord_moment2(&self, a: f64, b: f64) -> f64 {
+        let (a, b) = (a.max(0.0), b.min(self.h_d));
+        if b <= a {
+            return 0.0;
+        }
+        let r = self.radius();
+        let sc = self.h_d - r;
+        // With t = s − s_c and c = 2√(r² − t²): c s² = 2√(r² − t²)(t² + 2 s_c t + s_c²).
+        let f = |s: f64| {
+            let t = (s - sc).clamp(-r, r);
+            let q = (r * r - t * t).max(0.0).sqrt();
+            let asin = (t / r).asin();
+            let f0 = 0.5 * (t * q + r * r * asin);
+            let f1 = -q * q * q / 3.0;
+            let f2 = t * (2.0 * t * t - r * r) * q / 8.0 + r.powi(4) * asin / 8.0;
+            2.0 * (f2 + 2.0 * sc * f1 + sc * sc * f0)
+        };
+        f(b) - f(a)
+    }
+
     /// The frontal-area density of a particle at distance `s` from the datum: a_f(s), or
-    /// its mean over the particle's layer when [`Roughness::cell`] is set.
+    /// its mean over the particle's layer when [`Roughness::cell`] is set; with
+    /// [`Roughness::profile`], in the first layer, that mean weighted by (u(s)/u_p)² =
+    /// min(s/s_p, 1)², so that the drag ½ C_d a u_p|u_p| is the cap's own velocity's.
     pub fn particle_density(&self, s: f64) -> f64 {
         if self.cell > 0.0 {
             let dx = self.cell;
-            let lo = if s < 1.5 * dx { 0.0 } else { s - 0.5 * dx };
-            self.chord_integral(lo, s + 0.5 * dx) / (self.planar_area() * dx)
+            let first = s < 1.5 * dx;
+            let lo = if first { 0.0 } else { s - 0.5 * dx };
+            let hi = s + 0.5 * dx;
+            let integral = if self.profile && first && s > 0.0 {
+                self.chord_moment2(0.0, s) / (s * s) + self.chord_integral(s, hi)
+            } else {
+                self.chord_integral(lo, hi)
+            };
+            integral / (self.planar_area() * dx)
         } else {
             self.area_density(s)
         }
@@ -361,6 +398,7 @@ mod tests {
             k: 1.9,
             variant: DragVariant::Layer,
             cell: 0.0,
+            profile: false,
         }
     }
 
@@ -505,6 +543,80 @@ mod tests {
             nowall.acceleration(0.0, 0.2, 0.004, u, b),
             r.acceleration(0.0, 0.2, 0.004, u, b)
         );
+    }
+
+    #[test]
+    fn cap_velocity_drag_is_the_chord_weighted_drag_of_the_linear_profile() {
+        // Sampling 2: in the first layer the drag is ½ C_d/(A_τ dx) ∫ c(s) u(s)² ds with
+        // u(s) = u_p min(s/s_p, 1); above it the layer average is unchanged. Checked against
+        // midpoint quadrature of the chord, independent of the closed forms.
+        let quad = |r: &Roughness, a: f64, b: f64, w: &dyn Fn(f64) -> f64| {
+            let n = 200_000;
+            let ds = (b - a) / n as f64;
+            (0..n)
+                .map(|i| {
+                    let s = a + (i as f64 + 0.5) * ds;
+                    r.chord(s) * w(s) * ds
+                })
+                .sum::<f64>()
+        };
+        for h_d in [0.006, 0.008] {
+            let r0 = layer(h_d);
+            for (a, b) in [
+                (0.0f64, h_d),
+                (0.001, 0.004),
+                (-0.002, 0.003),
+                (0.005, 0.02),
+            ] {
+                let want = quad(&r0, a.max(0.0), b.min(h_d), &|s| s * s);
+                let got = r0.chord_moment2(a, b);
+                assert!(
+                    (got - want).abs() <= 1e-6 * want.abs().max(1e-12),
+                    "{a} {b}"
+                );
+            }
+            for dx in [0.0015, 0.0025, 0.0055, 0.0085] {
+                let layer_avg = Roughness { cell: dx, ..r0 };
+                let r = Roughness {
+                    profile: true,
+                    ..layer_avg
+                };
+                let u = [0.3f64, 0.02, 0.0];
+                let ut = (u[0] * u[0] + u[1] * u[1]).sqrt();
+                for sp in [0.3 * dx, dx, 1.4 * dx, 2.0 * dx, 3.0 * dx] {
+                    let (a, reg) = r.acceleration(0.0, 0.2, sp, u, 0.46);
+                    assert_eq!(reg, Subregion::Bed);
+                    let plain = layer_avg.acceleration(0.0, 0.2, sp, u, 0.46).0;
+                    if sp >= 1.5 * dx || sp >= h_d + 0.5 * dx {
+                        // Higher layers, and particles beyond the drag's reach, unchanged.
+                        assert_eq!(a, plain, "dx {dx} s_p {sp}");
+                        continue;
+                    }
+                    let w = |s: f64| (s / sp).min(1.0).powi(2);
+                    let integral = quad(&r, 0.0, (sp + 0.5 * dx).min(h_d), &w);
+                    let want = -0.5 * 0.45 * integral / (r.planar_area() * dx) * ut * u[0];
+                    assert!(
+                        (a[0] / want - 1.0).abs() < 1e-6,
+                        "h_d {h_d} dx {dx} s_p {sp}: {} vs {want}",
+                        a[0]
+                    );
+                    // The cap below the particle moves slower than the particle.
+                    assert!(a[0].abs() < plain[0].abs());
+                }
+            }
+        }
+        // INDAT's sampling 2 is the layer average with the profile; 1 without it.
+        for (code, cell, profile) in [(0, 0.0, false), (1, 0.0085, false), (2, 0.0085, true)] {
+            let rc = crate::io::indat::RoughChannel {
+                c_d: 0.53,
+                diameter: 0.025,
+                h_d: 0.006,
+                sampling: code,
+                ..Default::default()
+            };
+            let r = Roughness::of(&rc, 0.0085).unwrap();
+            assert_eq!((r.cell, r.profile), (cell, profile), "sampling {code}");
+        }
     }
 
     #[test]
