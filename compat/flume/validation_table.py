@@ -104,7 +104,9 @@ def rows(s, cond, ff):
         ("bed shear at the crest: peak / mean / walls × τ_b (paper peak 1.3–1.5)",
          "%.2f / %.2f / %.2f" % (s["bed_shear_peak"], s["bed_shear_mean"], s["bed_shear_wall"])),
         ("secondary flow: W sign changes, region width / H (paper 0.9–1.2)",
-         "%d, %.2f" % (s["secondary_sign_changes"], s["secondary_spacing_over_h"])),
+         "%d, %s" % (s["secondary_sign_changes"],
+                     "—" if s["secondary_spacing_over_h"] is None
+                     else "%.2f" % s["secondary_spacing_over_h"])),
         ("D1: resistance / drive − 1", pct(s["d1"])),
         ("D3: wall share (Yang–Lim)",
          "%s (%s)" % (pct(s["wall_share"], False), pct(yl, False) if yl is not None else "—")),
