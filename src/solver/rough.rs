@@ -108,6 +108,17 @@ impl MixingLength {
     }
 }
 
+/// A height on the sphere cap for [`Roughness`]'s chord integrals: t = s − s_c (clamped to
+/// ±r), q = √(r² − t²), asin = asin(t/r), the radius r and the centre's height s_c.
+#[derive(Debug, Clone, Copy)]
+struct CapPoint {
+    t: f64,
+    q: f64,
+    asin: f64,
+    r: f64,
+    sc: f64,
+}
+
 /// How the roughness drag is applied (§4.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum DragVariant {
@@ -207,8 +218,9 @@ impl Roughness {
         2.0 * (r * r - (s - sc) * (s - sc)).max(0.0).sqrt()
     }
 
-    /// ∫_a^b c(s) ds over the exposed cap (clipped to 0 ≤ s ≤ h_d).
-    pub fn chord_integral(&self, a: f64, b: f64) -> f64 {
+    /// F(b) − F(a) for an antiderivative F of the cap's chord times a weight, with a and b
+    /// clipped to the cap (0 ≤ s ≤ h_d); `antiderivative` receives s's [`CapPoint`].
+    fn over_cap(&self, a: f64, b: f64, antiderivative: impl Fn(CapPoint) -> f64) -> f64 {
         let (a, b) = (a.max(0.0), b.min(self.h_d));
         if b <= a {
             return 0.0;
@@ -217,30 +229,31 @@ impl Roughness {
         let sc = self.h_d - r;
         let f = |s: f64| {
             let t = (s - sc).clamp(-r, r);
-            t * (r * r - t * t).max(0.0).sqrt() + r * r * (t / r).asin()
+            antiderivative(CapPoint {
+                t,
+                q: (r * r - t * t).max(0.0).sqrt(),
+                asin: (t / r).asin(),
+                r,
+                sc,
+            })
         };
         f(b) - f(a)
     }
 
+    /// ∫_a^b c(s) ds over the exposed cap (clipped to 0 ≤ s ≤ h_d).
+    pub fn chord_integral(&self, a: f64, b: f64) -> f64 {
+        self.over_cap(a, b, |p| p.t * p.q + p.r * p.r * p.asin)
+    }
+
     /// ∫_a^b c(s) s² ds over the exposed cap (clipped to 0 ≤ s ≤ h_d), in closed form.
     pub fn chord_moment2(&self, a: f64, b: f64) -> f64 {
-        let (a, b) = (a.max(0.0), b.min(self.h_d));
-        if b <= a {
-            return 0.0;
-        }
-        let r = self.radius();
-        let sc = self.h_d - r;
         // With t = s − s_c and c = 2√(r² − t²): c s² = 2√(r² − t²)(t² + 2 s_c t + s_c²).
-        let f = |s: f64| {
-            let t = (s - sc).clamp(-r, r);
-            let q = (r * r - t * t).max(0.0).sqrt();
-            let asin = (t / r).asin();
+        self.over_cap(a, b, |CapPoint { t, q, asin, r, sc }| {
             let f0 = 0.5 * (t * q + r * r * asin);
             let f1 = -q * q * q / 3.0;
             let f2 = t * (2.0 * t * t - r * r) * q / 8.0 + r.powi(4) * asin / 8.0;
             2.0 * (f2 + 2.0 * sc * f1 + sc * sc * f0)
-        };
-        f(b) - f(a)
+        })
     }
 
     /// The frontal-area density of a particle at distance `s` from the datum: a_f(s), or
