@@ -8,17 +8,14 @@ stress", twenty-fifth session): an experiment on the generator's output, not a c
 GEN_DIR is a folder written by `sphysics gen` (INDAT, IPART); the mass column (the ninth) of
 IPART's first nb rows, the boundary particles, is multiplied by FACTOR (default 2) and written
 back in IPART's own format (16-character Fortran E fields, 0.dddddddd mantissa). Then
-`sphysics run GEN_DIR` runs it. nb comes from `sphysics info` (SPHYSICS names the binary;
-default target/release/sphysics). No third-party modules."""
+`sphysics run GEN_DIR` runs it. nb comes from `sphysics info` through
+`first_layer.case_of` (SPHYSICS names the binary; default target/release/sphysics). No
+third-party modules."""
 import math
 import os
-import re
-import subprocess
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-BIN = os.environ.get("SPHYSICS", os.path.join(ROOT, "target", "release", "sphysics"))
+from first_layer import case_of
 
 
 def fortran_e(x):
@@ -39,12 +36,7 @@ def main():
         sys.exit(__doc__)
     folder = args[0]
     factor = float(args[1]) if len(args) > 1 else 2.0
-    out = subprocess.run([BIN, "info", folder], check=True, capture_output=True,
-                         text=True).stdout
-    m = re.search(r"\bnb = (\d+)", out)
-    if not m:
-        sys.exit("%s: no 'nb = ' in `sphysics info`" % folder)
-    nb = int(m.group(1))
+    nb = case_of(folder)["nb"]
     path = os.path.join(folder, "IPART")
     lines = open(path).read().splitlines()
     for i in range(nb):
