@@ -31,6 +31,15 @@
 # fourth item of the C_d line; the shipped cases have 1, the layer average) the same way:
 # 2 charges the first layer's drag at the cap's own velocity (REPORT.md, twenty-fifth
 # session); the case is <case>[_cd<CD>][_dx<DX>]_s<SAMPLING>.txt.
+#
+# FILTER=22 compat/flume/run_condition.sh N ... replaces the density filter answer (the case's
+# fourth line; the shipped shifting cases have 12, shifting with the Taylor correction; 22 is
+# the pairwise, momentum-conserving correction: REPORT.md, twelfth session); the case gets the
+# suffix _f<FILTER>. BEDMASS=2 multiplies the masses of the dynamic boundary particles (bed and
+# side walls) in the generated IPART by 2 (compat/flume/full_mass_bed.py; the generator gives
+# them half the fluid's mass: REPORT.md, twenty-fifth and twenty-sixth sessions), so the case
+# is generated and run in two steps (`sphysics gen`, the IPART edit, `sphysics run`) instead
+# of `sphysics case`; the run folder gets the suffix _m<BEDMASS>. STOCK=0 skips the stock twin.
 set -euo pipefail
 n=${1:?condition 1-4}
 res=${2:-coarse}
@@ -42,7 +51,7 @@ mkdir -p "$runs"
 variant=${4:-$([ "$res" = coarse ] && echo bc3_shift || echo plain)}
 suffix=$([ "$variant" = plain ] && echo "" || echo "_$variant")
 variants=("Flume${n}_${res}${suffix}")
-[ "$res" = coarse ] && variants+=("Flume${n}_${res}_stockSPS${suffix}")
+[ "$res" = coarse ] && [ "${STOCK:-1}" != 0 ] && variants+=("Flume${n}_${res}_stockSPS${suffix}")
 for v in "${variants[@]}"; do
     case_file="$root/legacy_inputs/flume/$v.txt"
     if [ -n "${CD:-}" ]; then
@@ -72,7 +81,23 @@ for v in "${variants[@]}"; do
             "$case_file" > "$runs/$v.txt"
         case_file="$runs/$v.txt"
     fi
+    if [ -n "${FILTER:-}" ]; then
+        sed -n 4p "$case_file" | grep -q "Density Filter" \
+            || { echo "no density filter line 4 in $case_file" >&2; exit 1; }
+        v="${v}_f$FILTER"
+        sed -E "4s/^[^[:space:]]+/$FILTER/" "$case_file" > "$runs/$v.txt"
+        case_file="$runs/$v.txt"
+    fi
     dir="$runs/$(echo "$v" | tr '[:upper:]' '[:lower:]')"
-    "$bin" case --dim 3 -o "$dir" "$case_file" > "$dir.log"
+    if [ -n "${BEDMASS:-}" ]; then
+        dir="${dir}_m$BEDMASS"
+        mkdir -p "$dir"
+        cp "$case_file" "$dir/"
+        { "$bin" gen --dim 3 -o "$dir" "$case_file"
+          SPHYSICS="$bin" python3 "$root/compat/flume/full_mass_bed.py" "$dir" "$BEDMASS"
+          "$bin" run "$dir"; } > "$dir.log"
+    else
+        "$bin" case --dim 3 -o "$dir" "$case_file" > "$dir.log"
+    fi
     "$bin" stats "$dir" --from 3 --to 6 | tee "$dir.summary.md"
 done
