@@ -52,41 +52,40 @@ variant=${4:-$([ "$res" = coarse ] && echo bc3_shift || echo plain)}
 suffix=$([ "$variant" = plain ] && echo "" || echo "_$variant")
 variants=("Flume${n}_${res}${suffix}")
 [ "$res" = coarse ] && [ "${STOCK:-1}" != 0 ] && variants+=("Flume${n}_${res}_stockSPS${suffix}")
+# derive SUFFIX SED_SCRIPT: the case so far with SED_SCRIPT applied becomes the case, written
+# as $runs/<case name><SUFFIX>.txt. need PATTERN WHAT: stop unless the case has such a line.
+derive() {
+    v="$v$1"
+    sed -E "$2" "$case_file" > "$runs/$v.txt"
+    case_file="$runs/$v.txt"
+}
+need() {
+    grep -q "$1" "$case_file" || { echo "no $2 line in $case_file" >&2; exit 1; }
+}
 for v in "${variants[@]}"; do
     case_file="$root/legacy_inputs/flume/$v.txt"
     if [ -n "${CD:-}" ]; then
-        v="${v}_cd$CD"
-        grep -q "Flume: Cd" "$case_file" || { echo "no C_d line in $case_file" >&2; exit 1; }
-        sed -E "s/^[^,[:space:]]+(,[^[:space:]]*[[:space:]]+Flume: Cd)/$CD\1/" "$case_file" \
-            > "$runs/$v.txt"
-        case_file="$runs/$v.txt"
+        need "Flume: Cd" "C_d"
+        derive "_cd$CD" "s/^[^,[:space:]]+(,[^[:space:]]*[[:space:]]+Flume: Cd)/$CD\1/"
     fi
     if [ -n "${DX:-}" ]; then
-        line=$(grep "Flume: particle spacing dx" "$case_file") \
-            || { echo "no dx line in $case_file" >&2; exit 1; }
+        need "Flume: particle spacing dx" "dx"
+        line=$(grep "Flume: particle spacing dx" "$case_file")
         depth=$(grep "Flume: periodic length" "$case_file" | awk '{print $1}' | cut -d, -f3)
         was=$(echo "$line" | awk '{print $1}')
         new=$(awk -v h="$depth" -v d="$DX" 'BEGIN { printf "%.1f", h / d }')
         old=$(awk -v h="$depth" -v d="$was" 'BEGIN { printf "%.1f", h / d }')
         how=$(awk -v a="$DX" -v b="$was" 'BEGIN { print (a < b ? "finer" : "coarser") }')
-        v="${v}_dx$DX"
-        sed -E "s/^[^[:space:]]+( +Flume: particle spacing dx).*/$DX\1 (H\/dx = $new, $how than the coarse $old)/" \
-            "$case_file" > "$runs/$v.txt"
-        case_file="$runs/$v.txt"
+        derive "_dx$DX" "s/^[^[:space:]]+( +Flume: particle spacing dx).*/$DX\1 (H\/dx = $new, $how than the coarse $old)/"
     fi
     if [ -n "${SAMPLING:-}" ]; then
-        grep -q "Flume: Cd" "$case_file" || { echo "no C_d line in $case_file" >&2; exit 1; }
-        v="${v}_s$SAMPLING"
-        sed -E "s/^([^,]+,[^,]+,[^,]+,)[^[:space:]]+([[:space:]]+Flume: Cd)/\1$SAMPLING\2/; s/sampling \(1 = layer average\)/sampling (SAMPLING=$SAMPLING)/" \
-            "$case_file" > "$runs/$v.txt"
-        case_file="$runs/$v.txt"
+        need "Flume: Cd" "C_d"
+        derive "_s$SAMPLING" "s/^([^,]+,[^,]+,[^,]+,)[^[:space:]]+([[:space:]]+Flume: Cd)/\1$SAMPLING\2/; s/sampling \(1 = layer average\)/sampling (SAMPLING=$SAMPLING)/"
     fi
     if [ -n "${FILTER:-}" ]; then
         sed -n 4p "$case_file" | grep -q "Density Filter" \
             || { echo "no density filter line 4 in $case_file" >&2; exit 1; }
-        v="${v}_f$FILTER"
-        sed -E "4s/^[^[:space:]]+/$FILTER/" "$case_file" > "$runs/$v.txt"
-        case_file="$runs/$v.txt"
+        derive "_f$FILTER" "4s/^[^[:space:]]+/$FILTER/"
     fi
     dir="$runs/$(echo "$v" | tr '[:upper:]' '[:lower:]')"
     if [ -n "${BEDMASS:-}" ]; then
