@@ -215,6 +215,11 @@ pub enum Command {
         /// The short window of the cross-section maps, at the end of the window (s).
         #[arg(long, default_value_t = 0.2)]
         map_window: f64,
+        /// The amplitude, over U_max, that the smoothed mid-depth W must reach on both sides
+        /// of a sign change for it to count as a secondary-flow cell boundary; 0 counts every
+        /// sign change (the count before this option existed).
+        #[arg(long, default_value_t = 0.005)]
+        w_min: f64,
         /// Output folder (default DIR/stats).
         #[arg(short, long)]
         output: Option<PathBuf>,
@@ -885,6 +890,7 @@ pub fn run(cli: Cli) -> Result<i32> {
             to,
             bin,
             map_window,
+            w_min,
             output,
             no_plots,
         } => {
@@ -895,6 +901,7 @@ pub fn run(cli: Cli) -> Result<i32> {
                 to,
                 bin,
                 map_window,
+                w_min,
                 out: out.clone(),
                 plots: !no_plots,
             };

@@ -256,6 +256,7 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
         to: 2.0,
         bin: None,
         map_window: 0.2,
+        w_min: 0.005,
         out: out.clone(),
         plots: true,
     })

@@ -23,7 +23,9 @@
 //!   Σ m g_x; **D3**: the wall share of the resistance against the Yang & Lim division-line
 //!   areas, 2A_w/A = H/(kB).
 //! * **Secondary cells**: sign changes across the width of the mean vertical velocity W at
-//!   mid-depth, smoothed over ±H/4, and the mean width of the up-/down-flow regions over H.
+//!   mid-depth, smoothed over ±H/4, between stretches whose |W| reaches `w_min` U_max (so that
+//!   noise without cross flow counts nothing), and the mean width of the up-/down-flow regions
+//!   over H.
 
 use std::path::{Path, PathBuf};
 
@@ -53,6 +55,9 @@ pub struct StatsOptions {
     pub bin: Option<f64>,
     /// Length of the short map window at the end of the window (s).
     pub map_window: f64,
+    /// The amplitude, over U_max, that the smoothed mid-depth W must reach on both sides of a
+    /// sign change for it to count as a secondary-flow cell boundary (0 counts every change).
+    pub w_min: f64,
     /// Output folder.
     pub out: PathBuf,
     /// Also draw the SVG plots.
@@ -275,10 +280,12 @@ pub struct Summary {
     /// Mean of the two bins next to the walls.
     pub bed_shear_wall: f64,
     /// Sign changes of the mean vertical velocity W across the width at mid-depth (W
-    /// smoothed over ±H/4).
+    /// smoothed over ±H/4), between stretches whose |W| reaches `secondary_w_min` U_max.
     pub secondary_sign_changes: usize,
     /// Mean width of the up-/down-flow regions between them, in units of H.
     pub secondary_spacing_over_h: Option<f64>,
+    /// The amplitude a region's smoothed W must reach to count, over U_max.
+    pub secondary_w_min: f64,
     /// Drive Σ m g_x averaged over the window (N).
     pub drive: f64,
     /// Resistance: drag + reactions (N).
@@ -465,6 +472,14 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
             "--from/--to",
             "a window with to > from",
             format!("{} to {}", o.from, o.to),
+        ));
+    }
+    if !(o.w_min >= 0.0 && o.w_min.is_finite()) {
+        return Err(Error::parse(
+            Location::new(dir, 0),
+            "--w-min",
+            "a finite amplitude ≥ 0 (a fraction of U_max)",
+            o.w_min.to_string(),
         ));
     }
     let rho0 = f64::from(d.rho0);
@@ -716,21 +731,11 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
             (m.n > 0.0).then_some(m.u[2])
         })
         .collect();
-    // Smoothed over ±H/4 so that particle noise does not count as cells.
+    // Smoothed over ±H/4 and thresholded at w_min U_max so that particle noise does not
+    // count as cells.
     let half = ((0.25 * depth / by).round() as usize).max(1);
-    let w_smooth: Vec<f64> = (0..w_mid.len())
-        .map(|i| {
-            let (a, b) = (i.saturating_sub(half), (i + half + 1).min(w_mid.len()));
-            w_mid[a..b].iter().sum::<f64>() / (b - a) as f64
-        })
-        .collect();
-    let crossings: Vec<usize> = (1..w_smooth.len())
-        .filter(|&i| w_smooth[i - 1].signum() != w_smooth[i].signum())
-        .collect();
-    let spacing = (crossings.len() >= 2).then(|| {
-        let span = (crossings[crossings.len() - 1] - crossings[0]) as f64 * by;
-        span / (crossings.len() - 1) as f64 / depth
-    });
+    let cells = SecondaryCells::of(&w_mid, half, o.w_min * u_max);
+    let spacing = cells.spacing().map(|s| s * by / depth);
     let k = if rough.k > 0.0 { rough.k } else { 1.0 };
     let summary = Summary {
         window: [o.from, o.to],
@@ -758,8 +763,9 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         bed_shear_peak: peak,
         bed_shear_mean: mean_shear,
         bed_shear_wall: wall_shear,
-        secondary_sign_changes: crossings.len(),
+        secondary_sign_changes: cells.crossings.len(),
         secondary_spacing_over_h: spacing,
+        secondary_w_min: o.w_min,
         drive,
         resistance,
         d1: resistance / drive - 1.0,
@@ -1012,10 +1018,11 @@ impl FlumeStats {
         row(
             "secondary flow: W sign changes at mid-depth, region width / H",
             format!(
-                "{}, {}",
+                "{}, {} (regions with |W| ≥ {} U_max)",
                 s.secondary_sign_changes,
                 s.secondary_spacing_over_h
-                    .map_or("—".into(), |v| format!("{v:.2}"))
+                    .map_or("—".into(), |v| format!("{v:.2}")),
+                s.secondary_w_min
             ),
         );
         row(
@@ -1246,6 +1253,61 @@ impl FlumeStats {
 
 /// Interval-weighted means of `f` over the rows ending in each third of `from`–`to` (a
 /// third without rows reads NaN).
+/// The boundaries between up- and down-flow regions across the width: sign changes of the
+/// mid-depth W, smoothed by a running mean, between stretches whose |W| reaches a threshold.
+/// A stretch that stays below the threshold (noise, or the edge of a weak cell) belongs to
+/// neither side. A boundary sits at the linearly interpolated zero of the smoothed W between
+/// the last strong bin of one sign and the first of the other (the mean of the zeros when
+/// noise crosses zero several times there).
+#[derive(Debug, Clone, PartialEq)]
+struct SecondaryCells {
+    /// Boundary positions in bins from the first bin's centre.
+    crossings: Vec<f64>,
+}
+
+impl SecondaryCells {
+    /// `w`: W per y-bin; `half`: the running mean's half width in bins; `threshold`: the
+    /// amplitude (same units as `w`) a bin must reach to count. With threshold 0 every
+    /// change of `signum` counts (0 counts as positive).
+    fn of(w: &[f64], half: usize, threshold: f64) -> Self {
+        let smooth: Vec<f64> = (0..w.len())
+            .map(|i| {
+                let (a, b) = (i.saturating_sub(half), (i + half + 1).min(w.len()));
+                w[a..b].iter().sum::<f64>() / (b - a) as f64
+            })
+            .collect();
+        let zero = |k: usize| {
+            let (a, b) = (smooth[k], smooth[k + 1]);
+            k as f64 + if a == b { 0.5 } else { a / (a - b) }
+        };
+        let mut crossings = Vec::new();
+        let mut last: Option<(usize, f64)> = None;
+        for (i, v) in smooth.iter().enumerate() {
+            if v.abs() < threshold {
+                continue;
+            }
+            let sign = v.signum();
+            if let Some((j, s)) = last {
+                if s != sign {
+                    let zeros: Vec<f64> = (j..i)
+                        .filter(|&k| smooth[k].signum() != smooth[k + 1].signum())
+                        .map(zero)
+                        .collect();
+                    crossings.push(zeros.iter().sum::<f64>() / zeros.len() as f64);
+                }
+            }
+            last = Some((i, sign));
+        }
+        Self { crossings }
+    }
+
+    /// The mean distance between boundaries, in bins (None below two boundaries).
+    fn spacing(&self) -> Option<f64> {
+        let c = &self.crossings;
+        (c.len() >= 2).then(|| (c[c.len() - 1] - c[0]) / (c.len() - 1) as f64)
+    }
+}
+
 fn thirds(
     rows: &[&crate::io::flume_forces::FlumeRow],
     from: f64,
@@ -1342,6 +1404,37 @@ mod tests {
         assert!(linear_slope(&t, &vec![0.3; t.len()]).abs() < 1e-12);
         assert_eq!(linear_slope(&[1.0], &[2.0]), 0.0);
         assert_eq!(linear_slope(&[1.0, 1.0], &[2.0, 3.0]), 0.0);
+    }
+
+    #[test]
+    fn secondary_cells_count_strong_regions_only() {
+        // Two cells per 4 H of width: W = a sin(π y / H), 8 bins per H, 32 bins.
+        let w: Vec<f64> = (0..32)
+            .map(|i| 0.02 * (std::f64::consts::PI * (f64::from(i) + 0.5) / 8.0).sin())
+            .collect();
+        let c = SecondaryCells::of(&w, 2, 0.005);
+        assert_eq!(c.crossings.len(), 3, "{c:?}");
+        assert!((c.spacing().unwrap() - 8.0).abs() < 1e-12, "{c:?}");
+        // The boundaries at the sine's zeros, y = H, 2H, 3H (bins 7.5, 15.5, 23.5).
+        for (x, want) in c.crossings.iter().zip([7.5, 15.5, 23.5]) {
+            assert!((x - want).abs() < 1e-9, "{c:?}");
+        }
+        // Noise ten times weaker than the threshold, alternating in sign: no cells at a
+        // threshold, every alternation without one (the count before the threshold).
+        let noise: Vec<f64> = (0..32)
+            .map(|i| if (i / 3) % 2 == 0 { 4e-4 } else { -4e-4 })
+            .collect();
+        assert!(SecondaryCells::of(&noise, 0, 0.004).crossings.is_empty());
+        assert_eq!(SecondaryCells::of(&noise, 0, 0.0).crossings.len(), 10);
+        assert_eq!(SecondaryCells::of(&noise, 0, 0.0).spacing(), Some(3.0));
+        // A cell whose edge stays weak is still one boundary, at the zero of its weak edge;
+        // noise crossing zero three times there puts it at the zeros' mean.
+        let edge = [0.01, 0.001, -0.001, -0.002, -0.01];
+        let c = SecondaryCells::of(&edge, 0, 0.005);
+        assert_eq!(c.crossings, vec![1.5]);
+        let noisy = [0.01, 0.001, -0.001, 0.001, -0.001, -0.01];
+        assert_eq!(SecondaryCells::of(&noisy, 0, 0.005).crossings, vec![2.5]);
+        assert_eq!(c.spacing(), None);
     }
 
     fn sample(y: f64, z: f64, u: [f64; 3]) -> Sample {
