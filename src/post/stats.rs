@@ -1251,8 +1251,6 @@ impl FlumeStats {
     }
 }
 
-/// Interval-weighted means of `f` over the rows ending in each third of `from`–`to` (a
-/// third without rows reads NaN).
 /// The boundaries between up- and down-flow regions across the width: sign changes of the
 /// mid-depth W, smoothed by a running mean, between stretches whose |W| reaches a threshold.
 /// A stretch that stays below the threshold (noise, or the edge of a weak cell) belongs to
@@ -1308,6 +1306,8 @@ impl SecondaryCells {
     }
 }
 
+/// Interval-weighted means of `f` over the rows ending in each third of `from`–`to` (a
+/// third without rows reads NaN).
 fn thirds(
     rows: &[&crate::io::flume_forces::FlumeRow],
     from: f64,
