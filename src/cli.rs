@@ -218,7 +218,7 @@ pub enum Command {
         /// The amplitude, over U_max, that the smoothed mid-depth W must reach on both sides
         /// of a sign change for it to count as a secondary-flow cell boundary; 0 counts every
         /// sign change (the count before this option existed).
-        #[arg(long, default_value_t = 0.005)]
+        #[arg(long, default_value_t = crate::post::stats::DEFAULT_W_MIN)]
         w_min: f64,
         /// Output folder (default DIR/stats).
         #[arg(short, long)]

@@ -13,7 +13,7 @@ use sphysics::io::flume_forces::FlumeForces;
 use sphysics::io::indat::{Indat, RoughChannel};
 use sphysics::io::part::Particles;
 use sphysics::io::Dim;
-use sphysics::post::stats::{compute, StatsOptions};
+use sphysics::post::stats::{compute, StatsOptions, DEFAULT_W_MIN};
 use sphysics::solver::kernel::{CubicSpline, Kernel};
 use sphysics::solver::rough::MixingLength;
 use sphysics::solver::run::{run, RunOptions};
@@ -256,7 +256,7 @@ fn coarse_flume_run_closes_its_momentum_balance_and_stats_agree_with_it() {
         to: 2.0,
         bin: None,
         map_window: 0.2,
-        w_min: 0.005,
+        w_min: DEFAULT_W_MIN,
         out: out.clone(),
         plots: true,
     })

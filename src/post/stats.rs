@@ -42,6 +42,10 @@ use crate::solver::rough::{Roughness, Subregion, KAPPA};
 use crate::solver::run::CutForce;
 use crate::solver::viscosity::sps_stress;
 
+/// The default of [`StatsOptions::w_min`]: a secondary-flow region counts when its smoothed
+/// mid-depth |W| reaches 0.5 % of U_max (the paper gives no amplitude).
+pub const DEFAULT_W_MIN: f64 = 0.005;
+
 /// What `sphysics stats` does.
 #[derive(Debug, Clone)]
 pub struct StatsOptions {
@@ -1432,9 +1436,9 @@ mod tests {
         let edge = [0.01, 0.001, -0.001, -0.002, -0.01];
         let c = SecondaryCells::of(&edge, 0, 0.005);
         assert_eq!(c.crossings, vec![1.5]);
+        assert_eq!(c.spacing(), None);
         let noisy = [0.01, 0.001, -0.001, 0.001, -0.001, -0.01];
         assert_eq!(SecondaryCells::of(&noisy, 0, 0.005).crossings, vec![2.5]);
-        assert_eq!(c.spacing(), None);
     }
 
     fn sample(y: f64, z: f64, u: [f64; 3]) -> Sample {
