@@ -192,7 +192,8 @@ fn stress_free_dbc_bed_receives_half_the_traction_times_its_mass_ratio() {
             blin: 0.0,
         };
         let active = vec![true; np];
-        let nl = build(&s.x, &active, 2.0 * h, &per, 0);
+        // The solver's lists: no pairs of two boundary particles.
+        let nl = build(&s.x, &active, 2.0 * h, &per, nb);
         pass::<Wendland, NoCorrection, LaminarSps, 3>(
             &mut s,
             &nl,
