@@ -598,6 +598,75 @@ fn boundary_answer_3_makes_the_bed_density_a_function_of_the_fluid_positions() {
 }
 
 #[test]
+fn boundary_answers_12_and_13_give_the_dynamic_boundary_particles_the_fluids_mass() {
+    // SPHysicsgen gives the fixed DBC particles half the fluid's mass; 12 and 13 are the
+    // answers 2 and 3 with the fluid's (the full-mass bed of compat/flume/REPORT.md, which
+    // receives the first layer's stress: tests/rough_model.rs). The generated case is the
+    // same particle for particle, INDAT byte for byte, except the boundary masses, doubled;
+    // the fluid's mass and the boundary's are then equal on the lattice.
+    for (half, full) in [(2, 12), (3, 13)] {
+        let mut out = Vec::new();
+        for bc in [half, full] {
+            let case = narrow_variant(bc, 0.016, 0.005, &format!("flume_mass{bc}"));
+            let (g, dir) = common::generate_into(&case, Dim::Three, &format!("flume_mass{bc}"));
+            let _ = std::fs::remove_file(&case);
+            let indat = std::fs::read(dir.join("INDAT")).unwrap();
+            let ipart = std::fs::read_to_string(dir.join("IPART")).unwrap();
+            let _ = std::fs::remove_dir_all(dir);
+            out.push((g, indat, ipart));
+        }
+        let ((a, indat_a, ipart_a), (b, indat_b, ipart_b)) = (&out[0], &out[1]);
+        assert_eq!(indat_a, indat_b, "bc {full}: INDAT as bc {half}'s");
+        let r = b.indat.rough_channel(Path::new("INDAT")).unwrap().unwrap();
+        assert_eq!((b.indat.i_bc, r.wall_density), (2, i32::from(full == 13)));
+        let nb = a.indat.nb as usize;
+        let (p, q) = (&a.particles, &b.particles);
+        assert_eq!(p.len(), q.len());
+        assert!(nb > 0 && nb < p.len());
+        for i in 0..p.len() {
+            let same = [
+                (p.x[i], q.x[i]),
+                (p.y[i], q.y[i]),
+                (p.z[i], q.z[i]),
+                (p.u[i], q.u[i]),
+                (p.w[i], q.w[i]),
+                (p.rho[i], q.rho[i]),
+                (p.p[i], q.p[i]),
+            ];
+            assert!(same.iter().all(|(s, t)| s == t), "bc {full}: particle {i}");
+            let factor = if i < nb { 2.0 } else { 1.0 };
+            assert_eq!(q.m[i], factor * p.m[i], "bc {full}: mass of particle {i}");
+        }
+        // Bed and fluid particles at ρ0 carry ρ0 dx dy dz alike (the fluid's own masses
+        // follow its hydrostatic density, so compare with the boundary's density).
+        let vol = b.indat.dx * b.indat.dy * b.indat.dz;
+        for i in [0, nb / 2, nb - 1] {
+            let want = q.rho[i] * vol;
+            assert!(
+                (q.m[i] - want).abs() < 1e-6 * want,
+                "bc {full}: boundary particle {i} has {} for ρ dx dy dz = {want}",
+                q.m[i]
+            );
+        }
+        // IPART: only the mass field (the last of each line) of the first nb lines changes.
+        let (la, lb): (Vec<&str>, Vec<&str>) =
+            (ipart_a.lines().collect(), ipart_b.lines().collect());
+        assert_eq!(la.len(), lb.len());
+        let changed = (0..la.len()).filter(|&i| la[i] != lb[i]).count();
+        assert_eq!(changed, nb, "bc {full}: IPART lines changed");
+        for i in 0..nb {
+            let cut = la[i].len() - 16;
+            assert_eq!(
+                la[i][..cut],
+                lb[i][..cut],
+                "bc {full}: IPART line {}",
+                i + 1
+            );
+        }
+    }
+}
+
+#[test]
 fn force_on_the_bed_splits_by_pair_term_and_its_pressure_part_vanishes_on_the_lattice() {
     // The generated channel: a lattice, symmetric up- and downstream of every bed particle,
     // with the power-law flow over it. The pressure pairs push the bed straight down (no

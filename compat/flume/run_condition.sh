@@ -39,7 +39,10 @@
 # side walls) in the generated IPART by 2 (compat/flume/full_mass_bed.py; the generator gives
 # them half the fluid's mass: REPORT.md, twenty-fifth and twenty-sixth sessions), so the case
 # is generated and run in two steps (`sphysics gen`, the IPART edit, `sphysics run`) instead
-# of `sphysics case`; the run folder gets the suffix _m<BEDMASS>. STOCK=0 skips the stock twin.
+# of `sphysics case`; the run folder gets the suffix _m<BEDMASS>. BC=13 replaces the Boundary
+# Conditions answer instead (13: Boundary Conditions 3 with the boundary particles at the
+# fluid's mass, the generator's own answer for what BEDMASS=2 does to IPART; README), suffix
+# _bc<BC>. STOCK=0 skips the stock twin.
 set -euo pipefail
 n=${1:?condition 1-4}
 res=${2:-coarse}
@@ -86,6 +89,10 @@ for v in "${variants[@]}"; do
         sed -n 4p "$case_file" | grep -q "Density Filter" \
             || { echo "no density filter line 4 in $case_file" >&2; exit 1; }
         derive "_f$FILTER" "4s/^[^[:space:]]+/$FILTER/"
+    fi
+    if [ -n "${BC:-}" ]; then
+        need "Boundary Conditions" "Boundary Conditions"
+        derive "_bc$BC" "s/^[^[:space:]]+( +Boundary Conditions)/$BC\1/"
     fi
     dir="$runs/$(echo "$v" | tr '[:upper:]' '[:lower:]')"
     if [ -n "${BEDMASS:-}" ]; then

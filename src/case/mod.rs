@@ -63,6 +63,14 @@ pub struct Case {
     /// equation's exact integral ([`crate::solver::boundary::WallDensity`]); the answer
     /// bc = 3 of a 3D rough flume, stored as `bc` = 2 with this 1. No SPHysics equivalent.
     pub wall_density: i32,
+    /// Mass of the dynamic boundary particles: 0 SPHysicsgen's (half of ρ dx dy dz, ρ the
+    /// particle's initial density, for the fixed DBC particles), 1 the whole ρ dx dy dz, the
+    /// fluid's, so that a bed particle receives the same acceleration from a pair force as
+    /// the fluid particle it pairs with
+    /// (`compat/flume/REPORT.md`, twenty-fifth and twenty-sixth sessions); the answers bc = 12
+    /// and 13 of a 3D rough flume, stored as `bc` = 2 with this 1. Only IPART's masses show it.
+    /// No SPHysics equivalent.
+    pub wall_mass: i32,
     /// DBC correction cadence (an answer of 0 becomes 1; 0 for repulsive BC). SPHysics:
     /// `ndt_DBCPerform`.
     pub ndt_dbc_perform: i32,

@@ -184,7 +184,9 @@ const EOS: &[i32] = &[1, 2, 3];
 const BCS: &[i32] = &[1, 2];
 /// `iBC` in 3D: 3 (dynamic boundaries whose density is the continuity equation's exact
 /// integral, rough flume only) is ours; the case stores it as 2 with [`Case::wall_density`] = 1.
-const BCS_3D: &[i32] = &[1, 2, 3];
+/// 12 and 13 (ours, rough flume only) are 2 and 3 with every dynamic boundary particle at the
+/// fluid's mass instead of SPHysicsgen's half ([`Case::wall_mass`] = 1).
+const BCS_3D: &[i32] = &[1, 2, 3, 12, 13];
 /// `i_geometry` in SPHysicsgen_2D.
 const GEOMETRIES: &[i32] = &[1, 2, 3];
 /// `i_geometry` in SPHysicsgen_3D (4, the rough flume, is ours).
@@ -772,6 +774,7 @@ impl<'o> Parser<'o> {
             te0: 0.0,
             bc: 0,
             wall_density: 0,
+            wall_mass: 0,
             visc_wall: 0.0,
             ndt_dbc_perform: 0,
             lattice: 0,
@@ -808,13 +811,17 @@ impl<'o> Parser<'o> {
                 ),
             ));
         }
-        if c.wall_density == 1 && geometry != 4 {
+        if (c.wall_density == 1 || c.wall_mass == 1) && geometry != 4 {
             return Err(Error::parse(
                 Location::new(self.rd.file(), self.line_of("bc")),
                 Q_BC,
                 "1 or 2 (3, dynamic boundaries whose density follows the fluid positions, \
-                 needs the rough flume: geometry 4)",
-                format!("3 with geometry {geometry}"),
+                 and 12 and 13, dynamic boundaries at the fluid's mass, need the rough flume: \
+                 geometry 4)",
+                format!(
+                    "{} with geometry {geometry}",
+                    c.bc + c.wall_density + 10 * c.wall_mass
+                ),
             ));
         }
         c.geometry = match geometry {
@@ -1103,7 +1110,7 @@ impl<'o> Parser<'o> {
             return Err(Error::parse(
                 Location::new(self.rd.file(), self.line_of("bc")),
                 Q_BC,
-                "2 or 3 (dynamic boundaries) with the rough flume",
+                "2, 3, 12 or 13 (dynamic boundaries) with the rough flume",
                 c.bc.to_string(),
             ));
         }
@@ -1127,6 +1134,10 @@ impl<'o> Parser<'o> {
     fn boundary_conditions(&mut self, c: &mut Case) -> Result<()> {
         let codes = if self.three() { BCS_3D } else { BCS };
         c.bc = self.code("bc", codes, "boundary condition")?.value;
+        if c.bc >= 12 {
+            c.bc -= 10;
+            c.wall_mass = 1;
+        }
         if c.bc == 3 {
             c.bc = 2;
             c.wall_density = 1;

@@ -151,6 +151,8 @@ pub(crate) struct Consts {
     /// 1 (SC) or 0.5 (BCC). SPHysics: `vnorm_mass`.
     pub vnorm_mass: f32,
     pub bc: i32,
+    /// The case's [`Case::wall_mass`]: 1 gives the fixed DBC particles the fluid's mass.
+    pub wall_mass: i32,
     pub lattice: i32,
 }
 
@@ -289,6 +291,7 @@ pub fn generate(case: &Case) -> Result<Generated> {
         h_swl,
         vnorm_mass: if case.lattice == 2 { 0.5 } else { 1.0 },
         bc: case.bc,
+        wall_mass: case.wall_mass,
         lattice: case.lattice,
     };
     let mut bld = Builder {
@@ -766,7 +769,13 @@ fn boundary_density(
                 }
             }
         }
-        let factor = if c.bc == 2 && i < nbfm { 0.5 } else { 1.0 };
+        // SPHysicsgen halves the fixed DBC particles' mass; bc 12 and 13 of the rough flume
+        // (Case::wall_mass) keep the fluid's.
+        let factor = if c.bc == 2 && i < nbfm && c.wall_mass == 0 {
+            0.5
+        } else {
+            1.0
+        };
         bld.rho[i] = rho;
         bld.p[i] = p;
         bld.m[i] = (factor * f64::from(rho) * vol) as f32;
