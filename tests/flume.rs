@@ -602,8 +602,8 @@ fn boundary_answers_12_and_13_give_the_dynamic_boundary_particles_the_fluids_mas
     // SPHysicsgen gives the fixed DBC particles half the fluid's mass; 12 and 13 are the
     // answers 2 and 3 with the fluid's (the full-mass bed of compat/flume/REPORT.md, which
     // receives the first layer's stress: tests/rough_model.rs). The generated case is the
-    // same particle for particle, INDAT byte for byte, except the boundary masses, doubled;
-    // the fluid's mass and the boundary's are then equal on the lattice.
+    // same particle for particle, INDAT byte for byte, except the boundary masses, doubled
+    // to the whole ρ dx dy dz at each boundary particle's own initial density, as the fluid's.
     for (half, full) in [(2, 12), (3, 13)] {
         let mut out = Vec::new();
         for bc in [half, full] {
@@ -637,8 +637,8 @@ fn boundary_answers_12_and_13_give_the_dynamic_boundary_particles_the_fluids_mas
             let factor = if i < nb { 2.0 } else { 1.0 };
             assert_eq!(q.m[i], factor * p.m[i], "bc {full}: mass of particle {i}");
         }
-        // Bed and fluid particles at ρ0 carry ρ0 dx dy dz alike (the fluid's own masses
-        // follow its hydrostatic density, so compare with the boundary's density).
+        // A boundary particle now carries ρ dx dy dz at its own density (ρ0, or the generator's
+        // hydrostatic value near the fill), as a fluid particle does at its hydrostatic one.
         let vol = b.indat.dx * b.indat.dy * b.indat.dz;
         for i in [0, nb / 2, nb - 1] {
             let want = q.rho[i] * vol;
