@@ -12,6 +12,10 @@
 //! * `px` = Σ m u over the fluid at the row's time (kg m/s), `mass` its mass (kg).
 //!
 //! In a steady uniform flow drive = drag + reactions (ROUGH_CHANNEL_MODEL.md §8, D1).
+//!
+//! A run continued from its RESTART (INDAT's restart answer 3) appends its rows from the
+//! RESTART's time, a little before the first run's last row; reading the file, the
+//! continuation's rows replace the first run's from there on (`FlumeForces::parse`).
 
 use crate::error::{Error, Result};
 use crate::io::table::read_rows;
@@ -71,12 +75,32 @@ impl FlumeRow {
 /// The whole file.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct FlumeForces {
-    /// Rows in time order.
+    /// Rows in time order, each interval following the previous one.
     pub rows: Vec<FlumeRow>,
 }
 
+/// The rows with those a continued run superseded dropped: a row whose interval starts
+/// before the end of the rows kept so far (by more than half its own interval) replaces the
+/// kept rows ending after its start. The file of a run and its continuation from RESTART then
+/// reads as one run; a file without restarts is returned unchanged.
+fn drop_superseded(rows: impl IntoIterator<Item = FlumeRow>) -> Vec<FlumeRow> {
+    let mut kept: Vec<FlumeRow> = Vec::new();
+    for r in rows {
+        let start = r.time - r.interval;
+        while kept
+            .last()
+            .is_some_and(|k| k.time > start + 0.5 * r.interval)
+        {
+            kept.pop();
+        }
+        kept.push(r);
+    }
+    kept
+}
+
 impl FlumeForces {
-    /// Parses the file text.
+    /// Parses the file text; the rows a continued run appended replace those of the first
+    /// run from the continuation's start on.
     pub fn parse(file: &Path, text: &str) -> Result<Self> {
         let first = text.lines().next().unwrap_or("");
         if first.trim() != HEADER {
@@ -88,22 +112,20 @@ impl FlumeForces {
             ));
         }
         let t = read_rows(file, text, 1, &[9], &|_| HEADER[2..].replace(' ', ", "))?;
-        let rows = (0..t.nrows())
-            .map(|i| {
-                let r = t.row(i);
-                FlumeRow {
-                    time: r[0],
-                    interval: r[1],
-                    mass: r[2],
-                    drive: r[3],
-                    drag_bed: r[4],
-                    drag_wall: r[5],
-                    react_bed: r[6],
-                    react_wall: r[7],
-                    px: r[8],
-                }
-            })
-            .collect();
+        let rows = drop_superseded((0..t.nrows()).map(|i| {
+            let r = t.row(i);
+            FlumeRow {
+                time: r[0],
+                interval: r[1],
+                mass: r[2],
+                drive: r[3],
+                drag_bed: r[4],
+                drag_wall: r[5],
+                react_bed: r[6],
+                react_wall: r[7],
+                px: r[8],
+            }
+        }));
         Ok(Self { rows })
     }
 
@@ -148,5 +170,41 @@ mod tests {
         assert!(e.starts_with("FLUME_FORCES:2:"), "{e}");
         let e = FlumeForces::parse(p, "time\n").unwrap_err().to_string();
         assert!(e.contains("FLUME_FORCES:1:") && e.contains("header"), "{e}");
+    }
+
+    /// A run's rows every 0.02 s to 0.08 s, then a continuation from a RESTART at 0.0503 s
+    /// (its first interval 0.0503–0.0706 s): the first run's row at 0.08 s is superseded, the
+    /// one at 0.06 s (half an interval from the continuation's start) kept, the rest in order.
+    #[test]
+    fn a_continued_runs_rows_replace_the_first_runs_from_its_start() {
+        let row = |time: f64, interval: f64, px: f64| FlumeRow {
+            time,
+            interval,
+            mass: 1.0,
+            drive: 0.5,
+            px,
+            ..FlumeRow::default()
+        };
+        let first: Vec<FlumeRow> = (1..=4)
+            .map(|k| row(0.02 * k as f64, 0.02, k as f64))
+            .collect();
+        let cont = vec![row(0.0706, 0.0203, 10.0), row(0.0909, 0.0203, 11.0)];
+        let mut text = FlumeForces {
+            rows: first.clone(),
+        }
+        .to_text();
+        for r in &cont {
+            text.push_str(&r.text());
+        }
+        let f = FlumeForces::parse(Path::new("FLUME_FORCES"), &text).unwrap();
+        let px: Vec<f64> = f.rows.iter().map(|r| r.px).collect();
+        assert_eq!(px, [1.0, 2.0, 3.0, 10.0, 11.0]);
+        assert!(f.rows.windows(2).all(|w| w[1].time > w[0].time));
+        // Without a restart the rows are returned as written.
+        let plain = FlumeForces { rows: first };
+        assert_eq!(
+            FlumeForces::parse(Path::new("FLUME_FORCES"), &plain.to_text()).unwrap(),
+            plain
+        );
     }
 }
