@@ -21,11 +21,10 @@ the folders go to a temporary directory and are removed case by case. No third-p
 """
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 
-from column_resolution import BIN, COLUMN, ROOT, answer, column, replace, set_sampling
+from column_resolution import column, condition, ensure_binaries, generate, lattice_dx
 
 GRID = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0]
 
@@ -62,39 +61,19 @@ def main():
         else:
             sys.exit(__doc__)
     lattices = lattices or ["coarse", "16", "24"]
-    for exe, build in ((BIN, []), (COLUMN, ["--example", "flume_column"])):
-        if not os.access(exe, os.X_OK):
-            subprocess.run(["cargo", "build", "--release"] + build, cwd=ROOT, check=True)
+    ensure_binaries()
     work = tempfile.mkdtemp(prefix="column_cd_band_")
     print("| condition | H/dx | dx (mm) | column steady Ū vs Table 1 at C_d "
           + " / ".join("%g" % c for c in grid) + " | C_d for ±5 % |")
     print("|---|---|---|---|---|")
     for lat in lattices:
         for n in (1, 2, 3, 4):
-            base = open(os.path.join(ROOT, "legacy_inputs", "flume",
-                                     "Flume%d_coarse_bc3_shift_c10.txt" % n)).read()
-            depth = float(answer(base, "Flume: periodic length").split(",")[2])
-            measured = float(answer(base, "Flume: measured datum").split(",")[1])
-            if lat == "coarse":
-                dx = float(answer(base, "Flume: particle spacing dx"))
-            elif lat == "paper":
-                paper = open(os.path.join(ROOT, "legacy_inputs", "flume",
-                                          "Flume%d_paper.txt" % n)).read()
-                dx = float(answer(paper, "Flume: particle spacing dx"))
-            else:
-                dx = depth / float(lat)
+            base, depth, measured = condition(n)
+            dx = lattice_dx(n, base, depth, lat)
             dev = []
             for cd in grid:
-                text = replace(base, "Flume: Cd", repr(cd))
-                text = replace(text, "Flume: particle spacing dx", repr(dx))
-                text = set_sampling(text, sampling)
                 folder = os.path.join(work, "c%d" % n)
-                os.makedirs(folder)
-                case = os.path.join(folder, "case.txt")
-                with open(case, "w") as f:
-                    f.write(text)
-                subprocess.run([BIN, "gen", "--dim", "3", "-o", folder, case], check=True,
-                               capture_output=True)
+                generate(base, repr(cd), dx, sampling, os.path.join(work, "c%d.txt" % n), folder)
                 steady = column(folder)[0]
                 shutil.rmtree(folder)
                 dev.append((steady / measured - 1.0) * 100.0)

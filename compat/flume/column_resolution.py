@@ -85,6 +85,47 @@ def set_sampling(text, value):
     return out
 
 
+def ensure_binaries():
+    """Builds target/release/sphysics and examples/flume_column when missing."""
+    for exe, build in ((BIN, []), (COLUMN, ["--example", "flume_column"])):
+        if not os.access(exe, os.X_OK):
+            subprocess.run(["cargo", "build", "--release"] + build, cwd=ROOT, check=True)
+
+
+def condition(n):
+    """Condition n's shipped coarse case text (FlumeN_coarse_bc3_shift_c10.txt), its depth H
+    and Table 1's bulk velocity."""
+    base = open(os.path.join(ROOT, "legacy_inputs", "flume",
+                             "Flume%d_coarse_bc3_shift_c10.txt" % n)).read()
+    depth = float(answer(base, "Flume: periodic length").split(",")[2])
+    measured = float(answer(base, "Flume: measured datum").split(",")[1])
+    return base, depth, measured
+
+
+def lattice_dx(n, base, depth, lat):
+    """The dx of a lattice: "coarse" the case's, "paper" FlumeN_paper.txt's, else H / lat."""
+    if lat == "coarse":
+        return float(answer(base, "Flume: particle spacing dx"))
+    if lat == "paper":
+        paper = open(os.path.join(ROOT, "legacy_inputs", "flume",
+                                  "Flume%d_paper.txt" % n)).read()
+        return float(answer(paper, "Flume: particle spacing dx"))
+    return depth / float(lat)
+
+
+def generate(base, cd, dx, sampling, case, folder):
+    """Writes `base` with the C_d (a string), dx and drag sampling answers replaced to `case`
+    and generates it into `folder` (INDAT and IPART, no run)."""
+    text = replace(base, "Flume: Cd", cd)
+    text = replace(text, "Flume: particle spacing dx", repr(dx))
+    text = set_sampling(text, sampling)
+    os.makedirs(folder, exist_ok=True)
+    with open(case, "w") as f:
+        f.write(text)
+    subprocess.run([BIN, "gen", "--dim", "3", "-o", folder, case], check=True,
+                   stdout=subprocess.DEVNULL)
+
+
 def column(folder):
     """Steady U_bulk, steady U_1, C_d for Table 1 (or None), 3-6 s mean of the transient."""
     out = subprocess.run([COLUMN, folder, "6", "0.1"], check=True, capture_output=True,
@@ -113,38 +154,20 @@ def main():
             keep = args.pop(0)
         else:
             sys.exit(__doc__)
-    for exe, build in ((BIN, []), (COLUMN, ["--example", "flume_column"])):
-        if not os.access(exe, os.X_OK):
-            subprocess.run(["cargo", "build", "--release"] + build, cwd=ROOT, check=True)
+    ensure_binaries()
     work = keep or tempfile.mkdtemp(prefix="flume_column_")
     print("| condition | H/dx | dx (mm) | column steady Ū (m/s), vs Table 1 | steady U_1 (m/s)"
           " | column 3–6 s mean from the power law (m/s) | C_d for Table 1's Ū"
           " | 3D run, 3–6 s Ū (m/s), vs Table 1 |")
     print("|---|---|---|---|---|---|---|---|")
     for n, lattices in LATTICES.items():
-        base = open(os.path.join(ROOT, "legacy_inputs", "flume",
-                                 "Flume%d_coarse_bc3_shift_c10.txt" % n)).read()
-        paper = open(os.path.join(ROOT, "legacy_inputs", "flume",
-                                  "Flume%d_paper.txt" % n)).read()
-        depth = float(answer(base, "Flume: periodic length").split(",")[2])
-        measured = float(answer(base, "Flume: measured datum").split(",")[1])
+        base, depth, measured = condition(n)
         for lat in lattices:
-            if lat == "coarse":
-                dx = float(answer(base, "Flume: particle spacing dx"))
-            elif lat == "paper":
-                dx = float(answer(paper, "Flume: particle spacing dx"))
-            else:
-                dx = depth / lat
-            text = replace(base, "Flume: Cd", cd)
-            text = replace(text, "Flume: particle spacing dx", repr(dx))
-            text = set_sampling(text, sampling)
+            dx = lattice_dx(n, base, depth, lat)
             name = "cond%d_%s" % (n, lat)
             folder = os.path.join(work, name)
-            os.makedirs(folder, exist_ok=True)
             case = os.path.join(work, name + ".txt")
-            open(case, "w").write(text)
-            subprocess.run([BIN, "gen", "--dim", "3", "-o", folder, case], check=True,
-                           stdout=subprocess.DEVNULL)
+            generate(base, cd, dx, sampling, case, folder)
             u, u1, cd_fit, mean = column(folder)
             if not keep:
                 for f in os.listdir(folder):
