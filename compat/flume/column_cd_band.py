@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Which C_d puts the one-column model's steady bulk velocity within 5 % of Table 1, condition
-by condition and lattice by lattice (REPORT.md, "Conditions 2 and 4 at C_d 0.80 to 9.8 s",
-thirtieth session).
+by condition and lattice by lattice (REPORT.md, subsection "The C_d each condition needs, on
+the column and on four lattices").
 
     compat/flume/column_cd_band.py [--sampling 1|2] [--lattice coarse|paper|H/dx ...]
                                    [--cd 0.1,0.2,...]

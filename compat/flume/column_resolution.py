@@ -17,7 +17,8 @@ target/release/sphysics and target/release/examples/flume_column (built when mis
 generated folders go to a temporary directory (about 1 GB at the paper's dx of condition 2,
 removed row by row) unless --keep names one. --sampling 2 sets the drag sampling answer (the
 fourth item of the C_d line) to 2, the first layer's drag at the cap's own velocity
-(REPORT.md, twenty-fifth session), and takes the 3D runs from RUNS_3D_S2. No third-party
+(REPORT.md, "The first layer's drag at the cap's own velocity, in 3D"), and takes the 3D runs
+from RUNS_3D_S2. No third-party
 modules."""
 import json
 import os
@@ -34,8 +35,8 @@ BIN = os.path.join(ROOT, "target", "release", "sphysics")
 COLUMN = os.path.join(ROOT, "target", "release", "examples", "flume_column")
 
 # H/dx per condition: the coarse dx's, 16, 24 and the paper's (None = the case file's dx);
-# condition 4, the one outside the 5 % band, also at 14 (the 3D run of the twenty-fourth
-# session), 20 and 32.
+# condition 4, the one outside the 5 % band, also at 14 (its 3D run at H/dx = 14, REPORT.md
+# "Condition 4 in 3D at H/dx = 14"), 20 and 32.
 LATTICES = {
     1: ["coarse", 16, 24, "paper"],
     2: ["coarse", 16, 24, "paper"],
@@ -53,7 +54,7 @@ RUNS_3D = {
     (4, 14): "cond4_coarse_bc3_shift_c10/dx14_from_t0_cd053/stats_3-6",
 }
 
-# The same with the drag sampling answer 2 (twenty-fifth session).
+# The same with the drag sampling answer 2 (the first layer's drag at the cap's own velocity).
 RUNS_3D_S2 = {
     (4, "coarse"): "cond4_coarse_bc3_shift_c10/s2_from_t0_cd053/stats_3-6",
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Two near-bed changes tried on the one-column model, not in the solver: do they make the
-flume model's bulk velocity independent of the lattice? (REPORT.md, "The model's own
-resolution dependence", twenty-fourth session.)
+flume model's bulk velocity independent of the lattice? (REPORT.md, "Two near-bed changes,
+tried on the column only".)
 
     compat/flume/column_variants.py [--cd 0.53] [--datum-scale F]
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The first fluid layer of flume runs from their PART frames: its speed and the bed drag in the
-middle half of the width (REPORT.md, "Condition 4 in 3D at H/dx = 14", twenty-fourth session).
+middle half of the width (REPORT.md, "Condition 4 in 3D at H/dx = 14").
 
     compat/flume/first_layer.py RUN_DIR [RUN_DIR ...] [--every 3] [--to T]
 

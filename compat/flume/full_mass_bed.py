@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Give a generated flume case's dynamic boundary particles (bed and side walls) the fluid's
 mass instead of SPHysicsgen's half mass (REPORT.md, "A bed that receives the first layer's
-stress", twenty-fifth session): an experiment on the generator's output, not a case answer.
+stress"): an edit of the generator's output; the Boundary Conditions answers 12 and 13 give the
+same masses from the generator itself (REPORT.md, "The full-mass bed as a case answer").
 
     compat/flume/full_mass_bed.py GEN_DIR [FACTOR]
 

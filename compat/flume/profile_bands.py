@@ -5,7 +5,8 @@ by height bands (k + 0.5 .. k + 1.5) dx, k = 0, 1, ..., for PART frames of a flu
     profile_bands.py NB DX B PART_file...
 
 NB: boundary particle count (INDAT), DX: particle spacing (m), B: width (m). Needs numpy.
-Used in REPORT.md (fifteenth session) to follow how the profile develops over 3-6 s."""
+Used in REPORT.md (the centre-half bands of the c0 = 10 m/s runs, from section "Conditions 2
+and 3 at c0 = 10 m/s from t = 0 to 6 s" on) to follow how the profile develops over 3-6 s."""
 import sys
 import numpy as np
 

@@ -5,13 +5,14 @@
 #   compat/flume/run_condition.sh N [coarse|paper] [RUNS_DIR] [VARIANT]
 #
 # N = 1..4. VARIANT picks the case files' suffix: at the coarse dx the default `bc3_shift`
-# (Boundary Conditions 3 and particle shifting, the tenth session's remedy: the cases
+# (Boundary Conditions 3 and particle shifting, REPORT.md "Particle shifting: the remedy": the cases
 # FlumeN_coarse_bc3_shift.txt and FlumeN_coarse_stockSPS_bc3_shift.txt), `plain` for the
 # original FlumeN_coarse.txt and its stock twin, `bc3_shift_c10` for the shifting cases at
 # c0 = 10 m/s (half the steps, about 1.2 h per case; the first layer settles on the bed and D1
-# is +6.7 % instead of +3.9 % on condition 1: REPORT.md, fourteenth session), `bc3_shift_c10_dev`
-# for those with the developed start (the one-column model's steady profile instead of the
-# power law: REPORT.md, sixteenth session); the paper's dx has only `plain`.
+# is +6.7 % instead of +3.9 % on condition 1: REPORT.md "Cost of the shifting cases"),
+# `bc3_shift_c10_dev` for those with the developed start (the one-column model's steady profile
+# instead of the power law: REPORT.md "The developed start on condition 4"); the paper's dx has
+# only `plain`.
 # Results: RUNS_DIR/<case name in lower case>/stats/summary.md (and the CSV/SVG beside it) for
 # each case, the stock-SPS twin too at the coarse dx. At the coarse dx a run takes about
 # 2.1 h on 2 cores (bc3_shift), 1.2 h (bc3_shift_c10), 1.3-1.6 h (plain); at the paper's dx
@@ -19,25 +20,28 @@
 #
 # CD=0.53 compat/flume/run_condition.sh N ... runs the cases with the drag coefficient C_d
 # replaced (the shipped cases have 0.45; REPORT.md "C_d calibration": 0.53 holds condition 1's
-# Ū in a restart, but from t = 0 moves it by 2 % only, thirteenth session): the edited case is
+# Ū in a restart, but from t = 0 moves it by 2 % only, REPORT.md "Condition 1 from t = 0 with
+# C_d = 0.53 and the pairwise correction"): the edited case is
 # written beside the run as <case>_cd<CD>.txt and the run goes to <case>_cd<CD>/.
 #
 # DX=0.0072857142857 compat/flume/run_condition.sh 4 ... replaces the particle spacing answer
-# the same way (here H/dx = 14 instead of the coarse 12: REPORT.md, twenty-fourth session;
+# the same way (here H/dx = 14 instead of the coarse 12: REPORT.md "Condition 4 in 3D at H/dx = 14";
 # the cost grows as dx^-4, about 1.85 x the coarse case's there); with CD too, both are
 # replaced and the case is <case>_cd<CD>_dx<DX>.txt.
 #
 # SAMPLING=2 compat/flume/run_condition.sh N ... replaces the drag sampling answer (the
 # fourth item of the C_d line; the shipped cases have 1, the layer average) the same way:
-# 2 charges the first layer's drag at the cap's own velocity (REPORT.md, twenty-fifth
-# session); the case is <case>[_cd<CD>][_dx<DX>]_s<SAMPLING>.txt.
+# 2 charges the first layer's drag at the cap's own velocity (REPORT.md "The first layer's
+# drag at the cap's own velocity, in 3D"); the case is <case>[_cd<CD>][_dx<DX>]_s<SAMPLING>.txt.
 #
 # FILTER=22 compat/flume/run_condition.sh N ... replaces the density filter answer (the case's
 # fourth line; the shipped shifting cases have 12, shifting with the Taylor correction; 22 is
-# the pairwise, momentum-conserving correction: REPORT.md, twelfth session); the case gets the
+# the pairwise, momentum-conserving correction: REPORT.md "C_d calibration, the stock SPS run
+# and the momentum-conserving shift"); the case gets the
 # suffix _f<FILTER>. BEDMASS=2 multiplies the masses of the dynamic boundary particles (bed and
 # side walls) in the generated IPART by 2 (compat/flume/full_mass_bed.py; the generator gives
-# them half the fluid's mass: REPORT.md, twenty-fifth and twenty-sixth sessions), so the case
+# them half the fluid's mass: REPORT.md "A bed that receives the first layer's stress" and
+# "The full-mass experiment with the pairwise correction"), so the case
 # is generated and run in two steps (`sphysics gen`, the IPART edit, `sphysics run`) instead
 # of `sphysics case`; the run folder gets the suffix _m<BEDMASS>. BC=13 replaces the Boundary
 # Conditions answer instead (13: Boundary Conditions 3 with the boundary particles at the

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Where a flume run's bulk velocity is heading, from its FLUME_FORCES (REPORT.md, "Conditions 2
-and 4 at C_d 0.80 to 9.8 s", thirtieth session).
+and 4 at C_d 0.80 to 9.8 s").
 
     compat/flume/settle.py FLUME_FORCES U_TABLE1 [--from 3] [--to T] [--step 1]
 

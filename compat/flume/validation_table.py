@@ -13,7 +13,7 @@ window their summary.json names. With --runs it reads the same eight runs from t
 FLUME_FORCES is read from the stats folder's parent, only for summaries that lack the drift
 and the thirds.
 Every number printed comes from a summary.json that `sphysics stats` wrote; the paper's
-numbers are ROUGH_CHANNEL_MODEL.md §7's. No third-party modules."""
+numbers are docs/rough-channel.md §7's. No third-party modules."""
 import json
 import os
 import sys
@@ -32,7 +32,7 @@ DEFAULT = [
     ("4", "stock", "cond4_coarse_bc3_shift_c10/stock_from_t0/stats_3-6"),
 ]
 
-# Gabreil et al. (2022) as quoted in ROUGH_CHANNEL_MODEL.md §7 (conditions 1-4).
+# Gabreil et al. (2022) as quoted in docs/rough-channel.md §7 (conditions 1-4).
 PAPER_U_ERR = {"1": 6.36, "2": 6.52, "3": 7.07, "4": 7.51}
 PAPER_TAU_ERR = {"1": 16.50, "2": 14.67, "3": 21.55, "4": 10.76}
 MEASURED_U = {"1": 0.28, "2": 0.35, "3": 0.36, "4": 0.43}
@@ -79,8 +79,8 @@ def rows(s, cond, ff):
     """(row label, cell) pairs of one run's summary.json (and of its FLUME_FORCES, ff)."""
     t0, t1 = s["window"]
     yl = s.get("wall_share_yang_lim")
-    # `sphysics stats` writes these since the seventeenth session; older summaries lack them,
-    # and then the run's FLUME_FORCES gives the same numbers.
+    # Summaries written by an older `sphysics stats` lack these; then the run's FLUME_FORCES
+    # gives the same numbers.
     drift = s.get("u_bulk_trend", ff["drift"] if ff else None)
     u_thirds = s.get("u_bulk_thirds", ff["u_thirds"] if ff else None)
     d1_thirds = s.get("d1_thirds", ff["d1_thirds"] if ff else None)

@@ -1,4 +1,5 @@
-"""Restart copy of a run at one of its frames, every velocity scaled (REPORT.md, twelfth session).
+"""Restart copy of a run at one of its frames, every velocity scaled (REPORT.md, "C_d
+calibration, the stock SPS run and the momentum-conserving shift").
 
     python3 restart_from.py SRC DST PART_k VFACTOR
 
@@ -7,7 +8,7 @@ frame byte for byte), cuts DT after row k, empties FLUME_FORCES and ENERGY to th
 writes RESTART for frame k and sets INDAT's restart record (37) to 3. Then edit DST/INDAT
 (C_d is record 65 of a rough-flume INDAT, the viscosity code record 4, the mixing variant
 record 61; a 23rd block record of 1 selects the pairwise shift correction) and run
-`sphysics run DST --tmax T`. The twelfth session's restarts used SRC = the shipped
+`sphysics run DST --tmax T`. The restarts of that section use SRC = the shipped
 Flume1_coarse_bc3_shift.txt run from t = 0 with PART frames from 0.5 s, PART_0125 (3.00 s).
 """
 import sys, os, shutil, numpy as np
