@@ -8,14 +8,14 @@
 //! volume), with the bed's real masses and with full fluid masses, by layer; and the bed's
 //! SPS force rebuilt from the frame's per-particle stress, −Σ_a Σ_b m_a m_b (τ_a/ρ_a²)_xj
 //! ∂W_ab/∂x_j (≈ Σ_a V_a τ_a,xz w_a), beside the one the solver's pair loop gives
-//! ([`sphysics::solver::run::boundary_force_split`]). SPHysicsgen gives DBC particles half a
+//! ([`sphysics::rough::frame::boundary_force_split`]). SPHysicsgen gives DBC particles half a
 //! fluid particle's mass (ALGORITHMS.md §24.5), and the flume keeps that convention.
 use nalgebra::SVector;
 use sphysics::io::indat::Indat;
 use sphysics::io::part::Particles;
 use sphysics::io::Dim;
+use sphysics::rough::frame::SavedFrame;
 use sphysics::solver::kernel::{Kernel, Wendland};
-use sphysics::solver::run::Frame;
 use std::path::PathBuf;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -42,7 +42,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     for f in args {
         let parts = Particles::read(&dir.join(&f), Some(Dim::Three))?;
-        let frame = Frame::<3>::new(&d, &dir, &parts)?;
+        let frame = SavedFrame::<3>::new(&d, &dir, &parts)?;
         let snap = frame.stress_snapshot();
         let s = &snap.state;
         let nb = s.nb;

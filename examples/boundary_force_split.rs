@@ -13,7 +13,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("frame bed_pressure bed_laminar bed_sps wall_pressure wall_laminar wall_sps");
     for f in args {
         let parts = Particles::read(&dir.join(&f), Some(Dim::Three))?;
-        let s = sphysics::solver::run::boundary_force_split::<3>(&d, &dir, &parts)?
+        let s = sphysics::rough::frame::boundary_force_split::<3>(&d, &dir, &parts)?
             .ok_or("not a rough flume case")?;
         println!(
             "{f} {:.5} {:.5} {:.5} {:.5} {:.5} {:.5}",

@@ -1,12 +1,12 @@
 //! The flume model of a generated case reduced to one vertical column
-//! (`sphysics::solver::column`): its steady bulk velocity at the case's C_d, the C_d that
+//! (`sphysics::rough::column`): its steady bulk velocity at the case's C_d, the C_d that
 //! gives the measured Ū, and the transient from the case's initial profile (IPART's
 //! middle-zone layers), row by row as FLUME_FORCES reports the 3D run:
 //! `cargo run --release --example flume_column -- DIR [T_END] [EVERY]`.
 use sphysics::io::indat::Indat;
 use sphysics::io::part::Particles;
 use sphysics::io::Dim;
-use sphysics::solver::column::{mean, Column};
+use sphysics::rough::column::{mean, Column};
 use std::path::PathBuf;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -1,6 +1,6 @@
 //! The streamwise force that crosses horizontal cuts of a flume's fluid, split by pair term
 //! (pressure, laminar, SPS), in chosen PART frames of a run, beside what the uniform-flow
-//! balance needs there, ρ g_x (H − z) per bed area (`sphysics::solver::run::layer_force_split`):
+//! balance needs there, ρ g_x (H − z) per bed area (`sphysics::rough::frame::layer_force_split`):
 //! `cargo run --release --example layer_force_split -- DIR FRAME...`.
 use sphysics::io::indat::Indat;
 use sphysics::io::part::Particles;
@@ -13,13 +13,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let file = dir.join("INDAT");
     let d = Indat::read(&file)?;
     let r = d.rough_channel(&file)?.ok_or("not a rough flume case")?;
-    let cuts = sphysics::solver::run::layer_cuts(r.depth, d.dx);
+    let cuts = sphysics::rough::frame::layer_cuts(r.depth, d.dx);
     println!(
         "frame cut_z/dx pressure laminar sps total needed (N; needed = drive of the fluid above)"
     );
     for f in args {
         let parts = Particles::read(&dir.join(&f), Some(Dim::Three))?;
-        let split = sphysics::solver::run::layer_force_split::<3>(&d, &dir, &parts, &cuts)?
+        let split = sphysics::rough::frame::layer_force_split::<3>(&d, &dir, &parts, &cuts)?
             .ok_or("not a rough flume case")?;
         for c in &split {
             let [p, l, s] = c.terms;

@@ -218,7 +218,7 @@ pub enum Command {
         /// The amplitude, over U_max, that the smoothed mid-depth W must reach on both sides
         /// of a sign change for it to count as a secondary-flow cell boundary; 0 counts every
         /// sign change (the count before this option existed).
-        #[arg(long, default_value_t = crate::post::stats::DEFAULT_W_MIN)]
+        #[arg(long, default_value_t = crate::rough::stats::DEFAULT_W_MIN)]
         w_min: f64,
         /// Output folder (default DIR/stats).
         #[arg(short, long)]
@@ -457,8 +457,6 @@ pub fn run_solver(
         tmax,
         fixes: f,
         vtu: vtu.map(|v| dir.join(v)),
-        verbose: false,
-        progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
         ..Default::default()
     })?;
     let cpu = cpu_seconds() - cpu0;
@@ -895,7 +893,7 @@ pub fn run(cli: Cli) -> Result<i32> {
             no_plots,
         } => {
             let out = output.unwrap_or_else(|| dir.join("stats"));
-            let o = crate::post::stats::StatsOptions {
+            let o = crate::rough::stats::StatsOptions {
                 dir,
                 from,
                 to,
@@ -905,7 +903,7 @@ pub fn run(cli: Cli) -> Result<i32> {
                 out: out.clone(),
                 plots: !no_plots,
             };
-            let st = crate::post::stats::compute(&o)?;
+            let st = crate::rough::stats::compute(&o)?;
             let files = st.write(&out, o.plots)?;
             print!("{}", st.summary_markdown());
             eprintln!("{} files written to {}", files.len(), out.display());

@@ -20,12 +20,14 @@
 pub mod case;
 pub mod cli;
 pub mod compat;
+pub mod constants;
 pub mod error;
 pub mod fortran;
 pub mod gen;
 pub mod info;
 pub mod io;
 pub mod post;
+pub mod rough;
 pub mod solver;
 pub mod tradeoff;
 

@@ -19,11 +19,11 @@ use std::path::{Path, PathBuf};
 use crate::case::parse::ParseOptions;
 use crate::case::{Case, Geometry, Initial};
 use crate::io::indat::Indat;
+use crate::io::kinds::Kinds;
 use crate::io::part::Particles;
 use crate::io::Dim;
 use crate::post::diff::kinetic;
 use crate::post::frames::{self, FrameKind};
-use crate::post::kinds::Kinds;
 use crate::post::plot::{write_svg, PlotSpec, Series, Style};
 use crate::post::probe::{interpolate, Gauge};
 use crate::solver::run::{run, Fixes, RunOptions};
@@ -161,7 +161,7 @@ pub fn run_variant(
         density: Vec::new(),
         errors: None,
     };
-    let fl = kinds.range(crate::post::kinds::Kind::Fluid);
+    let fl = kinds.range(crate::io::kinds::Kind::Fluid);
     let tracked: Vec<usize> = fl
         .clone()
         .filter(|&i| front_from.is_none_or(|x0| g.particles.x[i] < x0))

@@ -13,9 +13,9 @@ use sphysics::io::flume_forces::FlumeForces;
 use sphysics::io::indat::{Indat, RoughChannel};
 use sphysics::io::part::Particles;
 use sphysics::io::Dim;
-use sphysics::post::stats::{compute, StatsOptions, DEFAULT_W_MIN};
+use sphysics::rough::mixing::MixingLength;
+use sphysics::rough::stats::{compute, StatsOptions, DEFAULT_W_MIN};
 use sphysics::solver::kernel::{CubicSpline, Kernel};
-use sphysics::solver::rough::MixingLength;
 use sphysics::solver::run::{run, RunOptions};
 use std::path::Path;
 
@@ -143,7 +143,7 @@ fn nearest_neighbour_spacing_is_dx_on_the_lattice_and_sees_a_pair() {
     let d = Indat::read(&dir.join("INDAT")).unwrap();
     let dx = d.dx;
     let nb = d.nb as usize;
-    let snap = sphysics::solver::run::stress_snapshot::<3>(&d, &dir, &g.particles).unwrap();
+    let snap = sphysics::rough::frame::stress_snapshot::<3>(&d, &dir, &g.particles).unwrap();
     assert!(snap.nearest[..nb].iter().all(|r| r.is_infinite()));
     for (a, r) in snap.nearest.iter().enumerate().skip(nb) {
         assert!((r - dx).abs() < 1e-9 * dx, "particle {a}: {r} vs dx {dx}");
@@ -161,7 +161,7 @@ fn nearest_neighbour_spacing_is_dx_on_the_lattice_and_sees_a_pair() {
         })
         .unwrap();
     p.x[a] += 0.4 * dx;
-    let snap = sphysics::solver::run::stress_snapshot::<3>(&d, &dir, &p).unwrap();
+    let snap = sphysics::rough::frame::stress_snapshot::<3>(&d, &dir, &p).unwrap();
     for (c, r) in snap.nearest.iter().enumerate().skip(nb) {
         let want = if c == a || c == b { 0.6 * dx } else { dx };
         assert!((r - want).abs() < 1e-6 * dx, "particle {c}: {r} vs {want}");
@@ -674,7 +674,7 @@ fn force_on_the_bed_splits_by_pair_term_and_its_pressure_part_vanishes_on_the_la
     let (g, dir) = common::generate_into(Path::new(CASE), Dim::Three, "flume_split");
     let d = Indat::read(&dir.join("INDAT")).unwrap();
     let split = |p: &Particles| {
-        sphysics::solver::run::boundary_force_split::<3>(&d, &dir, p)
+        sphysics::rough::frame::boundary_force_split::<3>(&d, &dir, p)
             .unwrap()
             .expect("a flume")
     };
@@ -714,7 +714,7 @@ fn force_across_a_horizontal_cut_is_a_stress_and_its_pressure_part_vanishes_on_t
     let mut cuts: Vec<f64> = (2..layers - 1).map(|j| (j as f64 + 0.5) * dx).collect();
     cuts.push(r.depth + 3.0 * dx);
     let split = |p: &Particles| {
-        sphysics::solver::run::layer_force_split::<3>(&d, &dir, p, &cuts)
+        sphysics::rough::frame::layer_force_split::<3>(&d, &dir, p, &cuts)
             .unwrap()
             .expect("a flume")
     };
@@ -849,7 +849,7 @@ fn filter_answer_12_adds_shifting_which_spreads_a_disturbed_channel_and_keeps_it
             p.z[a] += jitter(a, 2);
         }
     }
-    let snap = sphysics::solver::run::stress_snapshot::<3>(&d, &dir, &p).unwrap();
+    let snap = sphysics::rough::frame::stress_snapshot::<3>(&d, &dir, &p).unwrap();
     let mut s = snap.state;
     // The period as the solver takes it: the boundary particles' x range plus dx.
     let xs: Vec<f64> = (0..nb).map(|a| s.x[a][0]).collect();
@@ -866,7 +866,7 @@ fn filter_answer_12_adds_shifting_which_spreads_a_disturbed_channel_and_keeps_it
         for a in nb..s.len() {
             (q.x[a], q.y[a], q.z[a]) = (s.x[a][0], s.x[a][1], s.x[a][2]);
         }
-        let snap = sphysics::solver::run::stress_snapshot::<3>(&d, &dir, &q).unwrap();
+        let snap = sphysics::rough::frame::stress_snapshot::<3>(&d, &dir, &q).unwrap();
         let near: Vec<f64> = snap.nearest[nb..].iter().map(|r| r / dx).collect();
         let n = near.iter().filter(|&&r| r < 0.6).count();
         (
@@ -946,7 +946,7 @@ fn filter_answer_22_selects_the_momentum_conserving_shift_correction() {
         p.x[a] += j;
         p.y[a] -= 0.5 * j;
     }
-    let snap = sphysics::solver::run::stress_snapshot::<3>(&d, &dir, &p).unwrap();
+    let snap = sphysics::rough::frame::stress_snapshot::<3>(&d, &dir, &p).unwrap();
     let s = snap.state;
     let xs: Vec<f64> = (0..nb).map(|a| s.x[a][0]).collect();
     let lx =
@@ -1007,7 +1007,7 @@ fn developed_start_lays_the_one_column_steady_profile_scaled_to_the_bulk_velocit
     // spacing, drag and viscosity, scaled to the answer's Ū (0.25 m/s here) or as it is for
     // Ū = 0. The profile read back from IPART is the column's steady profile: it balances
     // the drive exactly in the column, where the power law of the same Ū does not.
-    use sphysics::solver::column::{mean, Column};
+    use sphysics::rough::column::{mean, Column};
     let text = std::fs::read_to_string(CASE).unwrap();
     let line = "0.25,2.8             Flume: initial bulk velocity, power-law exponent m";
     assert!(text.contains(line));
@@ -1096,8 +1096,8 @@ fn sampling_2_reaches_indat_and_charges_only_the_first_layer_at_the_caps_velocit
     // run's roughness has the profile weight, and in the flume model reduced to one column
     // only the first layer's drag changes — by the cap's mean of (s/z_1)² against its chord,
     // computed here by quadrature — so the steady column runs faster than with sampling 1.
-    use sphysics::solver::column::Column;
-    use sphysics::solver::rough::Roughness;
+    use sphysics::rough::column::Column;
+    use sphysics::rough::roughness::Roughness;
     let text = std::fs::read_to_string(CASE).unwrap();
     let line = "0.45,0,0,1           Flume: Cd";
     assert!(text.contains(line));

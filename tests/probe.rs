@@ -16,9 +16,9 @@ mod common;
 use std::path::{Path, PathBuf};
 
 use sphysics::io::indat::Indat;
+use sphysics::io::kinds::Kinds;
 use sphysics::io::part::Particles;
 use sphysics::io::Dim;
-use sphysics::post::kinds::Kinds;
 use sphysics::post::probe::{self, Gauge};
 use sphysics::solver::run::{run, RunOptions};
 

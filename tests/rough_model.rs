@@ -8,11 +8,11 @@
 mod common;
 
 use nalgebra::SVector;
+use sphysics::rough::mixing::{MixingLength, KAPPA};
 use sphysics::solver::correction::Kgc;
 use sphysics::solver::forces::{kgc_matrices, pass, PassConsts};
 use sphysics::solver::kernel::{CubicSpline, Kernel};
 use sphysics::solver::neighbours::{build, Periodic};
-use sphysics::solver::rough::{MixingLength, KAPPA};
 use sphysics::solver::viscosity::{Laminar, LaminarMixingSps};
 
 #[test]

@@ -10,10 +10,10 @@ mod common;
 
 use serde_json::Value;
 use sphysics::io::indat::Indat;
+use sphysics::io::kinds::Kinds;
 use sphysics::io::part::Particles;
 use sphysics::io::Dim;
 use sphysics::post::frames::{self, FrameFile, FrameKind};
-use sphysics::post::kinds::Kinds;
 use sphysics::post::vtu::convert_run;
 use sphysics::solver::run::{run, RunOptions};
 use std::path::{Path, PathBuf};

@@ -11,7 +11,7 @@
 //!   force the fluid exerts on them (pressure, viscous and SPS pair terms);
 //! * `px` = Σ m u over the fluid at the row's time (kg m/s), `mass` its mass (kg).
 //!
-//! In a steady uniform flow drive = drag + reactions (ROUGH_CHANNEL_MODEL.md §8, D1).
+//! In a steady uniform flow drive = drag + reactions (docs/rough-channel.md §8, D1).
 //!
 //! A run continued from its RESTART (INDAT's restart answer 3) appends its rows from the
 //! RESTART's time, a little before the first run's last row; reading the file, the

@@ -1,11 +1,12 @@
 //! `INDAT`: the run parameters SPHysicsgen writes and SPHysics reads (guide §3.2.1.3,
-//! FORMATS.md §5.3). 47 list-directed records, one value each (records 22–24 are `es13.7`);
+//! docs/formats.md §2). 47 list-directed records, one value each (records 22–24 are `es13.7`);
 //! the real 3D file has six more REAL(8) records, which are read and written back unchanged.
 
 use crate::error::{Error, Location, Result};
 use crate::fortran::fixed;
 use crate::fortran::ld_read::{LdReader, Warning};
 use crate::fortran::ld_write::{self, Dialect};
+use crate::io::options::{MixingVariant, ShiftCorrection};
 use crate::io::Dim;
 use std::path::Path;
 
@@ -208,7 +209,7 @@ impl Indat {
 pub const ROUGH_BLOCK_TAG: f64 = 2022.0;
 
 /// The rough-channel block appended to INDAT for a case with the mixing-length SPS
-/// (`i_viscos` = 4) or the rough flume geometry (ROUGH_CHANNEL_MODEL.md). Legacy files do
+/// (`i_viscos` = 4) or the rough flume geometry (docs/rough-channel.md §10). Legacy files do
 /// not have it and read as before; SPHysics has no equivalent. Axes are ours: x streamwise,
 /// y lateral (side walls at y = 0 and y = `width`), z vertical (numerical bed at z = 0).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -247,20 +248,20 @@ pub struct RoughChannel {
     pub k_s: f64,
     /// Drag sampling: 0 a_f at the particle, 1 a_f averaged over the particle's layer, 2 that
     /// average with the first layer's drag at the cap's own velocity
-    /// ([`crate::solver::rough::Roughness::profile`]).
+    /// (docs/rough-channel.md §4.2).
     pub sampling: i32,
     /// Density of the dynamic boundary particles: 0 continuity clamped at ρ0 (SPHysics' DBC),
     /// 1 the continuity equation's exact integral over the fluid neighbours' positions
-    /// ([`crate::solver::boundary::WallDensity`]). Blocks written before it existed (18
+    /// ([`crate::io::options::WallDensity`]). Blocks written before it existed (18
     /// records after the tag) read as 0.
     pub wall_density: i32,
-    /// Particle shifting coefficient A ([`crate::solver::shifting`]); 0 = off. Blocks written
+    /// Particle shifting coefficient A (docs/solver/shifting.md); 0 = off. Blocks written
     /// before it existed (18 or 19 records after the tag) read as 0.
     pub shift_a: f64,
     /// Cap on one step's shift, as a fraction of dx (0 when shifting is off).
     pub shift_cap: f64,
     /// The shifted particles' velocity correction: 0 first-order Taylor, 1 the
-    /// momentum-conserving pair exchange ([`crate::solver::shifting::Correction`]). Blocks
+    /// momentum-conserving pair exchange ([`ShiftCorrection`]). Blocks
     /// written before it existed (18 to 21 records after the tag) read as 0.
     pub shift_correction: i32,
 }
@@ -341,8 +342,8 @@ impl RoughChannel {
     }
 
     /// The mixing-length distribution `mixing` selects, `None` for 0 (no mixing length).
-    pub fn mixing_variant(&self) -> Option<crate::solver::rough::MixingVariant> {
-        crate::solver::rough::MixingVariant::from_code(self.mixing)
+    pub fn mixing_variant(&self) -> Option<MixingVariant> {
+        MixingVariant::from_code(self.mixing)
     }
 
     /// τ_b = ρ0 g (H − h_d) S0, the bed-shear scale (Pa).
@@ -352,8 +353,8 @@ impl RoughChannel {
 
     /// The velocity correction `shift_correction` selects (0, the Taylor form, for any code the
     /// reader did not accept).
-    pub fn shift_correction(&self) -> crate::solver::shifting::Correction {
-        crate::solver::shifting::Correction::from_code(self.shift_correction).unwrap_or_default()
+    pub fn shift_correction(&self) -> ShiftCorrection {
+        ShiftCorrection::from_code(self.shift_correction).unwrap_or_default()
     }
 
     /// |g| (m/s²).

@@ -13,19 +13,23 @@ pub mod flume_forces;
 pub mod gate;
 pub mod indat;
 pub mod ini_pos_vel;
+pub mod kinds;
 pub mod matlabin;
 pub mod normals;
 pub mod obstacle;
+pub mod options;
 pub mod paddle;
 pub mod part;
 pub mod restart;
 pub mod table;
 pub mod tsunami;
 pub mod vort;
+pub mod vtu;
 pub mod wavemaker;
 pub mod wedge;
 
 use crate::fortran::ld_write::{self, Dialect};
+use std::path::{Path, PathBuf};
 
 /// Spatial dimension of a case.
 ///
@@ -205,4 +209,33 @@ impl FileKind {
             FileKind::IniPosVel => ini_pos_vel::IniPosVel::parse(file, text)?.to_text(),
         })
     }
+}
+
+/// A generator file (`INDAT`, `IPART`, `Floating_Bodies.txt`, ...) for the run in `dir`: in
+/// `dir` itself (SPHysics runs where it generates), else in `dir/../gen` (the fixtures' layout:
+/// `CaseN/short` beside `CaseN/gen`), else in `dir/../../<dir name>/gen` (a rebuild's runs
+/// beside the originals' generator files), else in `dir/../../gen`. Returns the path in `dir` when neither exists, so the
+/// error names the expected place.
+pub fn input_file(dir: &Path, name: &str) -> PathBuf {
+    let here = dir.join(name);
+    if here.exists() {
+        return here;
+    }
+    let gen = dir.join("..").join("gen").join(name);
+    if gen.exists() {
+        return gen;
+    }
+    // A rebuild's outputs beside the originals (`A4/extra_fnoauto/early` → `A4/early/gen`).
+    if let Some(stage) = dir.file_name() {
+        let sibling = dir.join("../..").join(stage).join("gen").join(name);
+        if sibling.exists() {
+            return sibling;
+        }
+    }
+    // ... or the short run's generator files two levels up (`A4/extra_fnoauto/short` → `A4/gen`).
+    let up = dir.join("../../gen").join(name);
+    if up.exists() {
+        return up;
+    }
+    here
 }

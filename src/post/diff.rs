@@ -16,10 +16,10 @@ use crate::error::Location;
 use crate::io::dt::Dt;
 use crate::io::energy::Energy;
 use crate::io::indat::Indat;
+use crate::io::kinds::{Kind, Kinds};
 use crate::io::part::Particles;
 use crate::io::Dim;
 use crate::post::frames::{self, FrameFile};
-use crate::post::kinds::{Kind, Kinds};
 use crate::{Error, Result};
 
 /// Gravity used for the potential energy of the derived quantities (SPHysics' 9.81).

@@ -56,34 +56,7 @@ pub fn detail_window_active(d: &Indat) -> bool {
     d.dtrec_det > 0.0 && d.t_end_det >= d.t_sta_det && d.t_end_det >= 0.0
 }
 
-/// A generator file (`INDAT`, `IPART`, `Floating_Bodies.txt`, ...) for the run in `dir`: in
-/// `dir` itself (SPHysics runs where it generates), else in `dir/../gen` (the fixtures' layout:
-/// `CaseN/short` beside `CaseN/gen`), else in `dir/../../<dir name>/gen` (a rebuild's runs
-/// beside the originals' generator files), else in `dir/../../gen`. Returns the path in `dir` when neither exists, so the
-/// error names the expected place.
-pub fn input_file(dir: &Path, name: &str) -> PathBuf {
-    let here = dir.join(name);
-    if here.exists() {
-        return here;
-    }
-    let gen = dir.join("..").join("gen").join(name);
-    if gen.exists() {
-        return gen;
-    }
-    // A rebuild's outputs beside the originals (`A4/extra_fnoauto/early` → `A4/early/gen`).
-    if let Some(stage) = dir.file_name() {
-        let sibling = dir.join("../..").join(stage).join("gen").join(name);
-        if sibling.exists() {
-            return sibling;
-        }
-    }
-    // ... or the short run's generator files two levels up (`A4/extra_fnoauto/short` → `A4/gen`).
-    let up = dir.join("../../gen").join(name);
-    if up.exists() {
-        return up;
-    }
-    here
-}
+pub use crate::io::input_file;
 
 /// The frames of `dir`: PART files by number, then DETPART by number, then EPART; each with
 /// its DT time when DT has its row (and INDAT tells DETPART rows apart).

@@ -1,10 +1,8 @@
-//! Post-processing of run folders: particle kinds, side-by-side diffs, ParaView files,
-//! probes and plots (issue 6).
+//! Post-processing of run folders: side-by-side diffs, ParaView files, probes and plots. The
+//! rough flume's statistics are the rough-channel feature's ([`crate::rough::stats`]).
 
 pub mod diff;
 pub mod frames;
-pub mod kinds;
 pub mod plot;
 pub mod probe;
-pub mod stats;
 pub mod vtu;

@@ -44,10 +44,10 @@ use rayon::prelude::*;
 
 use crate::error::Location;
 use crate::io::indat::Indat;
+use crate::io::kinds::{Kind, Kinds};
 use crate::io::part::Particles;
 use crate::io::Dim;
 use crate::post::frames::{self, FrameFile};
-use crate::post::kinds::{Kind, Kinds};
 use crate::post::plot::{self, PlotSpec, Series, Style};
 use crate::solver::kernel::{CubicSpline, Gaussian, Kernel, Quadratic, Wendland};
 use crate::{Error, Result};

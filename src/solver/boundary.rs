@@ -1,42 +1,23 @@
-//! Boundary-particle density of the dynamic boundaries (DBC, ALGORITHMS.md §16). SPHysics
-//! integrates a boundary particle's density by the continuity equation and clamps it at ρ0
-//! at every stage. For a fixed boundary particle the exact integral is a function of its
-//! fluid neighbours' positions, but the time integral drifts off it: the fluid moves with
-//! its XSPH velocity while the continuity sum uses the SPH velocity, and the clamp cuts every
-//! fall below ρ0. Under a long uniform flow the drift accumulates bed particle by bed
-//! particle, and the drifted, patchy bed pressure pushes on the fluid as a form roughness
-//! (`compat/flume/REPORT.md`, seventh session). [`WallDensity::Summation`] uses the exact
-//! integral instead, which has no memory to drift.
+//! Boundary-particle density of the dynamic boundaries (DBC, docs/solver/boundaries.md §1
+//! and §6). SPHysics integrates a boundary particle's density by the continuity equation and
+//! clamps it at ρ0 at every stage. For a fixed boundary particle the exact integral is a
+//! function of its fluid neighbours' positions, but the time integral drifts off it: the
+//! fluid moves with its XSPH velocity while the continuity sum uses the SPH velocity, and the
+//! clamp cuts every fall below ρ0. Under a long uniform flow the drift accumulates bed
+//! particle by bed particle, and the drifted, patchy bed pressure pushes on the fluid as a
+//! form roughness (measured on the rough flume: docs/rough-channel.md §10).
+//! [`WallDensity::Summation`] uses the exact integral instead, which has no memory to drift:
+//! ρ_a(t) = ρ_a(t0) + Σ_f m_f W_af(t) − Σ_f m_f W_af(t0) over its fluid neighbours, t0 the
+//! run's start (a restart starts a new t0 from its frame, which continues the same function
+//! unless a boundary particle is clamped in that frame), clamped at ρ0 without memory; set
+//! before every force evaluation and every output ([`fluid_sums`]).
 
 use super::kernel::Kernel;
 use super::neighbours::{Neighbours, Periodic};
 use super::State;
 use rayon::prelude::*;
 
-/// How the density of the dynamic boundary particles evolves, chosen once per run.
-/// No SPHysics equivalent for `Summation` (Boundary Conditions answer 3 of a rough flume).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum WallDensity {
-    /// Continuity, clamped at ρ0 at every stage (SPHysics' DBC).
-    Continuity,
-    /// The exact time integral of the continuity equation of a fixed boundary particle,
-    /// ρ_a(t) = ρ_a(t0) + Σ_f m_f W_af(t) − Σ_f m_f W_af(t0) over its fluid neighbours, t0
-    /// the run's start (a restart starts a new t0 from its frame, which continues the same
-    /// function unless a boundary particle is clamped in that frame), clamped at ρ0 without
-    /// memory; set before every force evaluation and every output ([`fluid_sums`]).
-    Summation,
-}
-
-impl WallDensity {
-    /// From the rough-channel block's `wall_density` record (0 continuity, 1 summation).
-    pub fn from_code(code: i32) -> Self {
-        if code == 1 {
-            Self::Summation
-        } else {
-            Self::Continuity
-        }
-    }
-}
+pub use crate::io::options::WallDensity;
 
 /// Σ_f m_f W(|x_a − x_f|) over the active fluid neighbours f of every boundary particle a
 /// (`0..nb`), the fixed part of a boundary particle's continuity integral. Gather form, one

@@ -1,22 +1,24 @@
 //! The one place where a case's options become concrete types (SPHysicsgen's "compile only
 //! the chosen files", done with generics): kernel × kernel correction × viscosity → one
-//! monomorphised force pass behind a [`Physics`] object called once per pass.
+//! monomorphised force pass behind a [`Physics`] object called once per pass; the integrator
+//! and the stage hooks of the run (docs/ARCHITECTURE.md §2).
 
 use super::boundary;
+use super::config::RunConfig;
 use super::correction::{Correction, Kc, Kgc, NoCorrection};
 use super::filter;
 use super::forces::{self, PassConsts};
+use super::hooks::Hooks;
+use super::integrator::{Beeman, Integrator, PredictorCorrector, Symplectic, Verlet};
 use super::kernel::{CubicSpline, Gaussian, Kernel, Quadratic, Wendland};
 use super::neighbours::{Neighbours, Periodic};
-use super::rough::MixingLength;
 use super::shifting::{self, Shift, Shifting};
+use super::step::Core;
 use super::viscosity::{Artificial, Laminar, LaminarMixingSps, LaminarSps, Viscosity};
 use super::State;
-use crate::error::{Error, Location, Result};
-use crate::io::indat::Indat;
+use crate::io::options::{self, Algorithm, Kernel as KernelKind, KernelCorrection};
 use nalgebra::SMatrix;
 use std::marker::PhantomData;
-use std::path::Path;
 
 /// The per-pass physics of a case: force evaluation and density filters.
 pub trait Physics<const D: usize>: Send + Sync {
@@ -126,25 +128,15 @@ impl<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize> Physics<D>
     }
 }
 
-fn bad(file: &Path, rec: usize, name: &str, v: i32, what: &str) -> Error {
-    Error::parse(
-        Location::new(file, rec),
-        format!("INDAT record {rec} ({name})"),
-        what.to_string(),
-        v.to_string(),
-    )
-}
-
 fn with_visc<K: Kernel, C: Correction<D>, const D: usize>(
-    d: &Indat,
-    file: &Path,
+    cfg: &RunConfig,
     k: K,
     names: [&'static str; 2],
     pc: PassConsts,
-) -> Result<Box<dyn Physics<D>>> {
-    let h = f64::from(d.h);
-    let eta2 = 0.01 * h * h;
-    let nu = f64::from(d.viscos_val);
+) -> Box<dyn Physics<D>> {
+    let h = cfg.h;
+    let eta2 = cfg.eta2;
+    let nu = cfg.viscos_val;
     let lam = Laminar { nu, eta2 };
     fn mk<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
         k: K,
@@ -162,46 +154,29 @@ fn with_visc<K: Kernel, C: Correction<D>, const D: usize>(
             _c: PhantomData,
         })
     }
-    Ok(match d.i_viscos {
-        1 => mk::<K, C, _, D>(
+    let mixing = cfg.rough.as_ref().and_then(|r| r.mixing);
+    match (cfg.viscosity, mixing) {
+        (options::Viscosity::Artificial, _) => mk::<K, C, _, D>(
             k,
             Artificial { alpha: nu, h, eta2 },
             pc,
             eta2,
             [names[0], names[1], "artificial"],
         ),
-        2 => mk::<K, C, _, D>(k, lam, pc, eta2, [names[0], names[1], "laminar"]),
-        3 => mk::<K, C, _, D>(
-            k,
-            LaminarSps { laminar: lam },
-            pc,
-            eta2,
-            [names[0], names[1], "laminar + SPS"],
-        ),
-        4 => {
-            let (r, variant) = d
-                .rough_channel(file)?
-                .and_then(|r| r.mixing_variant().map(|v| (r, v)))
-                .ok_or_else(|| Error::Inconsistent {
-                    location: Location::new(file, 4),
-                    message: "i_viscos = 4 (mixing-length SPS) needs the rough-channel block \
-                              with a mixing-length distribution after the last record"
-                        .into(),
-                })?;
-            let spacing2 = d.dx * d.dx + d.dy * d.dy + d.dz * d.dz;
+        (options::Viscosity::Laminar, _) => {
+            mk::<K, C, _, D>(k, lam, pc, eta2, [names[0], names[1], "laminar"])
+        }
+        (options::Viscosity::MixingLengthSps, Some(lengths)) => {
+            let [dx, dy, dz] = cfg.spacing;
+            let spacing2 = dx * dx + dy * dy + dz * dz;
             mk::<K, C, _, D>(
                 k,
                 LaminarMixingSps {
                     laminar: lam,
-                    lengths: MixingLength {
-                        depth: r.depth,
-                        width: r.width,
-                        kappa: r.kappa,
-                        variant,
-                    },
+                    lengths,
                     z_bed: 0.0,
                     y_wall: 0.0,
-                    // Δ = √(dx² + dy² + dz²)/3, C_I = 0.0066 (ROUGH_CHANNEL_MODEL.md §3.3).
+                    // Δ = √(dx² + dy² + dz²)/3, C_I = 0.0066 (docs/rough-channel.md §3.3).
                     blin: 2.0 / 3.0 * 0.0066 * spacing2 / 9.0,
                 },
                 pc,
@@ -209,34 +184,76 @@ fn with_visc<K: Kernel, C: Correction<D>, const D: usize>(
                 [names[0], names[1], "laminar + mixing-length SPS"],
             )
         }
-        v => return Err(bad(file, 4, "i_viscos", v, "1, 2, 3 or 4")),
-    })
+        // The configuration refuses the mixing-length SPS without its lengths.
+        (options::Viscosity::LaminarSps | options::Viscosity::MixingLengthSps, _) => {
+            mk::<K, C, _, D>(
+                k,
+                LaminarSps { laminar: lam },
+                pc,
+                eta2,
+                [names[0], names[1], "laminar + SPS"],
+            )
+        }
+    }
 }
 
 fn with_correction<K: Kernel, const D: usize>(
-    d: &Indat,
-    file: &Path,
+    cfg: &RunConfig,
     k: K,
     name: &'static str,
     pc: PassConsts,
-) -> Result<Box<dyn Physics<D>>> {
-    match d.i_kernel_correction {
-        0 => with_visc::<K, NoCorrection, D>(d, file, k, [name, "no correction"], pc),
-        1 => with_visc::<K, Kc, D>(d, file, k, [name, "KC"], pc),
-        2 => with_visc::<K, Kgc, D>(d, file, k, [name, "KGC"], pc),
-        v => Err(bad(file, 40, "i_kernelcorrection", v, "0, 1 or 2")),
+) -> Box<dyn Physics<D>> {
+    match cfg.correction {
+        KernelCorrection::None => {
+            with_visc::<K, NoCorrection, D>(cfg, k, [name, "no correction"], pc)
+        }
+        KernelCorrection::Kc => with_visc::<K, Kc, D>(cfg, k, [name, "KC"], pc),
+        KernelCorrection::Kgc => with_visc::<K, Kgc, D>(cfg, k, [name, "KGC"], pc),
     }
 }
 
-/// Builds the physics of a case from its INDAT.
-pub fn physics<const D: usize>(d: &Indat, file: &Path) -> Result<Box<dyn Physics<D>>> {
-    let h = f64::from(d.h);
-    let pc = PassConsts::of(d, D);
-    match d.i_kernel {
-        1 => with_correction::<Gaussian, D>(d, file, Gaussian::new(h, D), "Gaussian", pc),
-        2 => with_correction::<Quadratic, D>(d, file, Quadratic::new(h, D), "quadratic", pc),
-        3 => with_correction::<CubicSpline, D>(d, file, CubicSpline::new(h, D), "cubic spline", pc),
-        5 => with_correction::<Wendland, D>(d, file, Wendland::new(h, D), "Wendland", pc),
-        v => Err(bad(file, 1, "i_kernel", v, "1, 2, 3 or 5")),
+/// The per-pair physics of a run: its kernel, kernel correction and viscosity as one
+/// monomorphised pass.
+pub fn physics<const D: usize>(cfg: &RunConfig) -> Box<dyn Physics<D>> {
+    let h = cfg.h;
+    let pc = PassConsts::of(cfg);
+    match cfg.kernel {
+        KernelKind::Gaussian => {
+            with_correction::<Gaussian, D>(cfg, Gaussian::new(h, D), "Gaussian", pc)
+        }
+        KernelKind::Quadratic => {
+            with_correction::<Quadratic, D>(cfg, Quadratic::new(h, D), "quadratic", pc)
+        }
+        KernelKind::CubicSpline => {
+            with_correction::<CubicSpline, D>(cfg, CubicSpline::new(h, D), "cubic spline", pc)
+        }
+        KernelKind::Wendland => {
+            with_correction::<Wendland, D>(cfg, Wendland::new(h, D), "Wendland", pc)
+        }
     }
+}
+
+/// The time integrator of a run, on `core`'s initial state.
+pub fn integrator<const D: usize>(core: &Core<D>) -> Box<dyn Integrator<D>> {
+    match core.cfg.algorithm {
+        Algorithm::PredictorCorrector => Box::new(PredictorCorrector::new(core)),
+        Algorithm::Verlet => Box::new(Verlet::new(core)),
+        Algorithm::Symplectic => Box::new(Symplectic::new(core)),
+        Algorithm::Beeman => Box::new(Beeman::new(core)),
+    }
+}
+
+/// The stage hooks a run's configuration asks for, in calling order: the roughness drag
+/// after each force evaluation, particle shifting after each step.
+pub fn hooks<const D: usize>(cfg: &RunConfig) -> Hooks<D> {
+    let mut hooks = Hooks::new();
+    if let Some(r) = &cfg.rough {
+        if let Some(drag) = r.drag {
+            hooks.push(Box::new(crate::rough::drag::Drag::new(drag, r.block.width)));
+        }
+    }
+    if let Some(sh) = cfg.shifting {
+        hooks.push(Box::new(sh));
+    }
+    hooks
 }

@@ -1,4 +1,6 @@
-//! Equations of state (ALGORITHMS.md §11). SPHysics: `i_EoS` and `EoS_*.f`.
+//! Equations of state (docs/solver/eos.md). SPHysics: `i_EoS` and its `EoS_*` routines.
+
+use super::State;
 
 /// Pressure and sound speed from density (and thermal energy).
 pub trait Eos: Copy + Send + Sync + 'static {
@@ -61,5 +63,52 @@ impl Eos for IdealGas {
             0.0
         };
         (p, c)
+    }
+}
+
+/// The equation of state of a run, matched once per particle pass. SPHysics: `i_EoS`.
+#[derive(Debug, Clone, Copy)]
+pub enum EosModel {
+    /// Tait.
+    Tait(Tait),
+    /// Morris (with the `morris-sound-speed` fix).
+    Morris(Morris),
+    /// Ideal gas (with the `ideal-gas-te0` fix).
+    IdealGas(IdealGas),
+}
+
+impl EosModel {
+    /// The model of a run: c0 = √(γB/ρ0), the Tait exponent rounded as SPHysics does.
+    pub fn of(cfg: &crate::solver::config::RunConfig) -> Self {
+        let cs0 = (cfg.gamma * cfg.b / cfg.rho0).sqrt();
+        match cfg.eos {
+            crate::io::options::Eos::Tait => Self::Tait(Tait {
+                b: cfg.b,
+                rho0: cfg.rho0,
+                gamma: cfg.gamma.round() as i32,
+                cs0,
+            }),
+            crate::io::options::Eos::Morris => Self::Morris(Morris {
+                cs0,
+                rho0: cfg.rho0,
+            }),
+            crate::io::options::Eos::IdealGas => Self::IdealGas(IdealGas { gamma: cfg.gamma }),
+        }
+    }
+
+    /// Sets p and c of the particles in `range` from their density and thermal energy.
+    pub fn apply<const D: usize>(&self, s: &mut State<D>, range: std::ops::Range<usize>) {
+        fn go<E: Eos, const D: usize>(e: &E, s: &mut State<D>, r: std::ops::Range<usize>) {
+            for a in r {
+                let (p, c) = e.pc(s.rho[a], s.te[a]);
+                s.p[a] = p;
+                s.c[a] = c;
+            }
+        }
+        match self {
+            Self::Tait(e) => go(e, s, range),
+            Self::Morris(e) => go(e, s, range),
+            Self::IdealGas(e) => go(e, s, range),
+        }
     }
 }

@@ -1,4 +1,4 @@
-//! Density filters (ALGORITHMS.md §15), applied to fluid only, over fluid–fluid pairs, every
+//! Density filters (docs/solver/filters.md), applied to fluid only, over fluid–fluid pairs, every
 //! `ndt_FilterPerform` steps. SPHysics: `i_densityFilter`.
 
 use super::kernel::Kernel;
@@ -6,17 +6,6 @@ use super::neighbours::{Neighbours, Periodic};
 use super::State;
 use nalgebra::SVector;
 use rayon::prelude::*;
-
-/// Which filter, chosen once per step. SPHysics: `i_densityFilter`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Filter {
-    /// No filter (0).
-    None,
-    /// Zeroth-order Shepard filter (1).
-    Shepard,
-    /// First-order moving-least-squares filter (2).
-    Mls,
-}
 
 /// Shepard: ρ_a = Σ m_b W / Σ V_b W (self included); updates the volume.
 pub fn shepard<K: Kernel, const D: usize>(

@@ -1,8 +1,10 @@
-//! The pair-interaction pass (ALGORITHMS.md §5, dynamic boundaries §16), in gather form: each
+//! The pair-interaction pass (docs/solver/pair-terms.md §1, dynamic boundaries
+//! docs/solver/boundaries.md §1), in gather form: each
 //! particle sums over its own neighbour list and writes only its own rates, so the result does
 //! not depend on the thread count. Generic over kernel, kernel correction and viscosity: the
 //! options are resolved before the loop, which holds only the physics' own branches.
 
+use super::config::RunConfig;
 use super::correction::{kgc_inverse, Correction};
 use super::kernel::Kernel;
 use super::neighbours::{Neighbours, Periodic};
@@ -23,18 +25,14 @@ pub struct PassConsts {
 }
 
 impl PassConsts {
-    /// The constants of a case: ε from INDAT and the SPS constants from SPHysics' filter
-    /// width Δl = √(dx² + dy² + dz²)/2 (2D: √(dx² + dz²)/2). SPHysics: `Smag`, `Blin_const`.
-    pub fn of(d: &crate::io::indat::Indat, dim: usize) -> Self {
-        let dl = if dim == 3 {
-            (d.dx * d.dx + d.dy * d.dy + d.dz * d.dz).sqrt() / 2.0
-        } else {
-            (d.dx * d.dx + d.dz * d.dz).sqrt() / 2.0
-        };
+    /// The constants of a run: ε from INDAT and the SPS constants from SPHysics' filter
+    /// width ([`RunConfig::sps_constants`]). SPHysics: `eps`, `Smag`, `Blin_const`.
+    pub fn of(cfg: &RunConfig) -> Self {
+        let (smag, blin) = cfg.sps_constants();
         Self {
-            eps: f64::from(d.eps),
-            smag: (0.12 * dl).powi(2),
-            blin: 2.0 / 3.0 * 0.0066 * dl * dl,
+            eps: cfg.eps,
+            smag,
+            blin,
         }
     }
 }
@@ -374,7 +372,7 @@ fn tensile_r(p: f64, pr: f64) -> f64 {
     }
 }
 
-/// Vorticity of the fluid (ALGORITHMS.md §9.4): ω_a = Σ_b (m_b/ρ_a) (v_a − v_b) × g_a over
+/// Vorticity of the fluid (docs/solver/pair-terms.md §6): ω_a = Σ_b (m_b/ρ_a) (v_a − v_b) × g_a over
 /// fluid neighbours; 2D gives the single component ω_y = ∂u/∂z − ∂w/∂x, 3D the vector.
 /// Boundary particles get 0. SPHysics accumulates it inside the output step's force loops;
 /// we evaluate it on the state written to PART (documented difference).

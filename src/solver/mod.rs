@@ -1,113 +1,46 @@
 //! The SPHysics solver in Rust: weakly-compressible SPH in 2D and 3D from one code generic
-//! over the dimension `D` (ALGORITHMS.md §2–§22).
+//! over the dimension `D` (docs/solver/overview.md; the layout in docs/ARCHITECTURE.md).
 //!
-//! Per-pair options (kernel, kernel correction, viscosity) are type parameters of the force
-//! pass, resolved once in [`dispatch`]; per-step options (integrator, filter, DBC cadence,
-//! outputs) are enums matched once per step. State is f64 (the Fortran keeps most of it in
-//! REAL(4), so digits differ at the 1e-7 relative level); the simulated time and dt are kept in
-//! f32 as SPHysics does (its output cadence depends on that), unless the `time-f64` fix is on.
+//! A run is parsed once into a typed [`config::RunConfig`]; [`dispatch`] turns its per-pair
+//! options (kernel, kernel correction, viscosity) into one monomorphised force pass, and picks
+//! the integrator and the stage hooks. A time step ([`step`]) is the integrator's stages over
+//! the particles with the hooks between them; the main loop ([`run`]) decides when SPHysics
+//! writes what and tells the observers ([`output`]). State is f64 (the Fortran keeps most of
+//! it in REAL(4), so digits differ at the 1e-7 relative level); the simulated time and dt are
+//! kept in REAL(4) as SPHysics does ([`clock`]).
 
 pub mod boundary;
-pub mod column;
+pub mod clock;
+pub mod config;
 pub mod correction;
 pub mod dispatch;
 pub mod eos;
 pub mod filter;
 pub mod forces;
+pub mod hooks;
+pub mod integrator;
 pub mod kernel;
+pub mod limits;
 pub mod neighbours;
-pub mod rough;
+pub mod output;
 pub mod run;
 pub mod shifting;
+pub mod state;
+pub mod step;
 pub mod viscosity;
 
-use nalgebra::{SMatrix, SVector};
+pub use state::State;
 
-/// Particle state, one Vec per attribute, boundary particles first (`0..nb`), then fluid.
-/// SPHysics' names in brackets.
-#[derive(Debug, Clone)]
-pub struct State<const D: usize> {
-    /// Number of boundary particles [`nb`].
-    pub nb: usize,
-    /// Number of fixed boundary particles [`nbf`].
-    pub nbf: usize,
-    /// Positions [`xp`, (`yp`,) `zp`]; the last component is vertical.
-    pub x: Vec<SVector<f64, D>>,
-    /// Velocities [`up`, (`vp`,) `wp`].
-    pub v: Vec<SVector<f64, D>>,
-    /// Density [`rhop`].
-    pub rho: Vec<f64>,
-    /// Pressure [`p`].
-    pub p: Vec<f64>,
-    /// Sound speed [`cs`].
-    pub c: Vec<f64>,
-    /// Mass [`pm`].
-    pub m: Vec<f64>,
-    /// Volume m/ρ [`pVol`].
-    pub vol: Vec<f64>,
-    /// Thermal energy [`TEp`].
-    pub te: Vec<f64>,
-    /// 1 active, 0 parked after leaving the domain [`iflag`].
-    pub iflag: Vec<u8>,
-    /// Acceleration without gravity (pair sum) [`ax`, `az`], then with gravity [`udot`].
-    pub acc: Vec<SVector<f64, D>>,
-    /// Density rate [`rdot`].
-    pub rdot: Vec<f64>,
-    /// Thermal-energy rate [`TEdot`].
-    pub tedot: Vec<f64>,
-    /// XSPH correction ε Σ … [`xcor`, `zcor`].
-    pub xcor: Vec<SVector<f64, D>>,
-    /// SPS stress τ/ρ² of the last force evaluation (zeros unless SPS): the momentum term's
-    /// form, [`crate::solver::viscosity::Viscosity::stress`] over ρ.
-    pub tau: Vec<SMatrix<f64, D, D>>,
+/// The rough-channel model's pure parts, at their former path (until the generator and the
+/// case grammar import [`crate::rough`] directly).
+#[doc(hidden)]
+pub mod rough {
+    pub use crate::rough::mixing::*;
+    pub use crate::rough::roughness::*;
 }
 
-impl<const D: usize> State<D> {
-    /// Number of particles [`np`].
-    pub fn len(&self) -> usize {
-        self.x.len()
-    }
-
-    /// True without particles.
-    pub fn is_empty(&self) -> bool {
-        self.x.is_empty()
-    }
-
-    /// A state with the given particles (boundary first: `nb` of them, the first `nbf` fixed),
-    /// volumes m/ρ, and every other attribute zero; the one place that lists the fields.
-    pub fn new(
-        nb: usize,
-        nbf: usize,
-        x: Vec<SVector<f64, D>>,
-        v: Vec<SVector<f64, D>>,
-        rho: Vec<f64>,
-        m: Vec<f64>,
-    ) -> Self {
-        let n = x.len();
-        State {
-            nb,
-            nbf,
-            vol: m.iter().zip(&rho).map(|(m, r)| m / r).collect(),
-            p: vec![0.0; n],
-            c: vec![0.0; n],
-            te: vec![0.0; n],
-            iflag: vec![1; n],
-            acc: vec![SVector::zeros(); n],
-            rdot: vec![0.0; n],
-            tedot: vec![0.0; n],
-            xcor: vec![SVector::zeros(); n],
-            tau: vec![SMatrix::zeros(); n],
-            x,
-            v,
-            rho,
-            m,
-        }
-    }
-
-    /// Gravity as a vector (0, …, −g).
-    pub fn gravity(g: f64) -> SVector<f64, D> {
-        let mut v = SVector::zeros();
-        v[D - 1] = -g;
-        v
-    }
+/// The one-column flume model, at its former path.
+#[doc(hidden)]
+pub mod column {
+    pub use crate::rough::column::*;
 }

@@ -29,16 +29,21 @@
 //! on the thread count. The boundary particles enter ∇C and ∇u (a wall is full of particles
 //! at rest), not ∇ρ (a dynamic boundary's density is its own, not the fluid's).
 
+use super::hooks::{Hook, Update};
 use super::kernel::Kernel;
 use super::neighbours::{Neighbours, Periodic};
+use super::step::Core;
 use super::State;
+use crate::error::Result;
+pub use crate::io::options::ShiftCorrection as Correction;
 use nalgebra::{SMatrix, SVector};
 use rayon::prelude::*;
 
 /// Anti-pairing weight R of Lind et al. (2012).
 pub const ANTI_PAIRING: f64 = 0.2;
 
-/// The shifting of a case: its coefficient and cap.
+/// The shifting of a case: its coefficient and cap. A stage hook after each step
+/// ([`Update::Step`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Shifting {
     /// A > 0 in δr = −A h |u| dt ∇C (Lind et al. 2012 use 2). A case without shifting has
@@ -50,31 +55,6 @@ pub struct Shifting {
     pub dx: f64,
     /// How a shifted particle's velocity follows it.
     pub correction: Correction,
-}
-
-/// How the velocity of a shifted particle is corrected (a per-step choice, matched once per
-/// step). Not in SPHysics.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Correction {
-    /// u_a += (∇u)_a δr_a: first order, not momentum-conserving (density filter answers
-    /// 10–12; INDAT `shift_correction` 0).
-    #[default]
-    Taylor,
-    /// The antisymmetric exchange between fluid pairs of the module notes: the fluid's
-    /// momentum is unchanged (answers 20–22; `shift_correction` 1).
-    Pairwise,
-}
-
-impl Correction {
-    /// The correction of INDAT's `shift_correction` code (0 Taylor, 1 pairwise), `None` for
-    /// any other code.
-    pub fn from_code(code: i32) -> Option<Self> {
-        match code {
-            0 => Some(Self::Taylor),
-            1 => Some(Self::Pairwise),
-            _ => None,
-        }
-    }
 }
 
 /// One particle's shift: position, velocity and density increments.
@@ -241,6 +221,29 @@ pub fn shifts<K: Kernel, const D: usize>(
         }
     }
     z
+}
+
+impl<const D: usize> Hook<D> for Shifting {
+    fn name(&self) -> &'static str {
+        "particle shifting"
+    }
+
+    /// After the whole step: limits, lists, the shifts of a step of length `dt`, then p and c
+    /// of the fluid from the shifted densities.
+    fn after_update(&mut self, core: &mut Core<D>, at: Update, dt: f64) -> Result<()> {
+        if at != Update::Step {
+            return Ok(());
+        }
+        core.check_limits()?;
+        core.refresh_lists();
+        let z = core
+            .phys
+            .shifts(&core.s, core.neighbours(), &core.domain.periodic, self, dt);
+        apply(&mut core.s, &z);
+        let r = core.fluid();
+        core.eos.apply(&mut core.s, r);
+        Ok(())
+    }
 }
 
 /// Applies the shifts: positions, velocities and densities (the caller updates P and c).

@@ -1,4 +1,4 @@
-//! Viscosity models (ALGORITHMS.md §8), one type each; the force pass is generic over them.
+//! Viscosity models (docs/solver/viscosity.md), one type each; the force pass is generic over them.
 //! SPHysics: `i_viscos` and `viscosity_*_2D.f`.
 
 use nalgebra::{SMatrix, SVector};
@@ -120,14 +120,14 @@ impl<const D: usize> Viscosity<D> for LaminarSps {
 /// Laminar + SPS with the direction-dependent mixing lengths of Gabreil et al. (2022)
 /// (ROUGH_CHANNEL_MODEL.md §3): each stress component (i, j) takes the eddy viscosity
 /// ½(l_i² + l_j²)|S| instead of (C_s Δ)²|S|, the lengths set by the distances to the bed, the
-/// side walls and the free surface ([`crate::solver::rough::MixingLength`]). No SPHysics
+/// side walls and the free surface ([`crate::rough::mixing::MixingLength`]). No SPHysics
 /// equivalent (a new `i_viscos`).
 #[derive(Debug, Clone, Copy)]
 pub struct LaminarMixingSps {
     /// The laminar part.
     pub laminar: Laminar,
     /// The mixing-length distribution (depth, width, κ, variant).
-    pub lengths: crate::solver::rough::MixingLength,
+    pub lengths: crate::rough::mixing::MixingLength,
     /// z of the numerical bed (the zero-velocity datum).
     pub z_bed: f64,
     /// y of the first side wall (3D; the second is at `y_wall + width`).

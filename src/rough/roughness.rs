@@ -1,112 +1,12 @@
-//! The rough-channel model of Gabreil et al. (2022) — its geometry, as pure functions: the
-//! direction-dependent mixing lengths of the modified SPS closure and the roughness-drag
-//! layer (`../shared/reference/ROUGH_CHANNEL_MODEL.md` §3.2, §4.2, §4.3).
+//! The roughness layer of Gabreil et al. (2022): the exposed sphere caps of the bed's top
+//! layer, their frontal-area density and the drag body force on the fluid next to the bed and
+//! the side walls (docs/rough-channel.md §4), as pure functions.
 //!
-//! Axes are ours (SPHysics'): x streamwise, y lateral, z vertical. The paper's (x, y, z) is
-//! our (x, z, y). Distances: `bed` = height above the numerical bed (the zero-velocity datum,
-//! h_d below the sphere crest), `wall` = distance to the nearer side wall.
-//!
-//! The solver uses them through [`crate::solver::viscosity::LaminarMixingSps`] (`i_viscos` =
-//! 4) and the drag body force of the run loop, both configured from INDAT's rough-channel
-//! block ([`crate::io::indat::RoughChannel`]).
+//! Axes are ours: x streamwise, y lateral (side walls at y = 0 and y = B), z vertical (the
+//! datum, h_d below the crest, at z = 0). The solver applies the drag after each force
+//! evaluation ([`crate::rough::drag`]).
 
-/// Von Kármán's constant.
-pub const KAPPA: f64 = 0.40;
-
-/// How the three mixing lengths follow from the boundary distances (§3.2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum MixingVariant {
-    /// The default: l_x = l_lat = κ F_s m, l_vert = κ F_s √(d_b m), m = min(d_b, d_w).
-    #[default]
-    Directional,
-    /// A1: isotropic, every length κ F_s m.
-    Isotropic,
-    /// A2: the directional lengths scaled by the Nezu–Nakagawa intensity ratios
-    /// u′ : w′ : v′ = 2.30 : 1.27 : 1.63 (streamwise : vertical : lateral), normalised so that
-    /// ½(l_x² + l_z²) equals the directional value in the middle zone.
-    Anisotropic,
-    /// A3: the bed-only form κ z √(1 − z/H) in every direction (no side-wall damping).
-    BedOnly,
-}
-
-impl MixingVariant {
-    /// From INDAT's `mixing` code (1 directional, 2 A1, 3 A2, 4 A3).
-    pub fn from_code(code: i32) -> Option<Self> {
-        match code {
-            1 => Some(Self::Directional),
-            2 => Some(Self::Isotropic),
-            3 => Some(Self::Anisotropic),
-            4 => Some(Self::BedOnly),
-            _ => None,
-        }
-    }
-}
-
-/// A2's intensity ratios (streamwise, lateral, vertical in our axes), scaled so that
-/// ½(s_x² + s_z²) = 1.
-const A2_SCALE: [f64; 3] = {
-    // 2.30, 1.63, 1.27 over √(½(2.30² + 1.27²)).
-    let n = 1.8578078479756726;
-    [2.30 / n, 1.63 / n, 1.27 / n]
-};
-
-/// Direction-dependent mixing lengths in a channel of depth `depth` (the mean depth H above the
-/// datum) and width `width` (B, side walls at y = 0 and y = B).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MixingLength {
-    /// H (m).
-    pub depth: f64,
-    /// B (m).
-    pub width: f64,
-    /// κ.
-    pub kappa: f64,
-    /// Which distribution.
-    pub variant: MixingVariant,
-}
-
-impl MixingLength {
-    /// The model's defaults (κ = 0.4, directional lengths).
-    pub fn new(depth: f64, width: f64) -> Self {
-        Self {
-            depth,
-            width,
-            kappa: KAPPA,
-            variant: MixingVariant::Directional,
-        }
-    }
-
-    /// (l_x, l_y, l_z) in our axes (streamwise, lateral, vertical) at lateral position `y` and
-    /// height `z` above the datum. Zero at and outside the walls, the bed and the surface.
-    /// A width of 0 means no side walls (2D): the middle-zone form everywhere.
-    pub fn lengths(&self, y: f64, z: f64) -> [f64; 3] {
-        let wall = if self.width > 0.0 {
-            y.min(self.width - y)
-        } else {
-            f64::INFINITY
-        };
-        if z <= 0.0 || z >= self.depth || wall <= 0.0 {
-            return [0.0; 3];
-        }
-        let fs = (1.0 - z / self.depth).max(0.0).sqrt();
-        let m = z.min(wall);
-        let l = self.kappa * fs * m;
-        match self.variant {
-            MixingVariant::Directional => [l, l, self.kappa * fs * (z * m).sqrt()],
-            MixingVariant::Isotropic => [l, l, l],
-            MixingVariant::Anisotropic => {
-                let lz = self.kappa * fs * (z * m).sqrt();
-                [A2_SCALE[0] * l, A2_SCALE[1] * l, A2_SCALE[2] * lz]
-            }
-            MixingVariant::BedOnly => [self.kappa * fs * z; 3],
-        }
-    }
-
-    /// The coefficient ½(l_i² + l_j²) of stress component (i, j) (our axes, 0 = x, 1 = y,
-    /// 2 = z); for i = j it is l_i².
-    pub fn coefficient(l: &[f64; 3], i: usize, j: usize) -> f64 {
-        0.5 * (l[i] * l[i] + l[j] * l[j])
-    }
-}
+pub use crate::io::options::{DragSampling, DragVariant};
 
 /// A height on the sphere cap for [`Roughness`]'s chord integrals: t = s − s_c (clamped to
 /// ±r), q = √(r² − t²), asin = asin(t/r), the radius r and the centre's height s_c.
@@ -117,35 +17,6 @@ struct CapPoint {
     asin: f64,
     r: f64,
     sc: f64,
-}
-
-/// How the roughness drag is applied (§4.2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum DragVariant {
-    /// Layer-uniform drag on the wall-parallel velocity, bed and wall split by the division
-    /// lines.
-    #[default]
-    Layer,
-    /// B1: |u| is the full speed, not the wall-parallel one.
-    FullSpeed,
-    /// B2: only inside the sphere outlines of the hexagonal top layer, with the density
-    /// 4/(π c(s)) there so that the plane average is still c(s)/A_τ.
-    Resolved,
-    /// B3: the bed drag only (no side-wall drag).
-    NoWall,
-}
-
-impl DragVariant {
-    /// From INDAT's `drag` code (0 default, 1 B1, 2 B2, 3 B3).
-    pub fn from_code(code: i32) -> Option<Self> {
-        match code {
-            0 => Some(Self::Layer),
-            1 => Some(Self::FullSpeed),
-            2 => Some(Self::Resolved),
-            3 => Some(Self::NoWall),
-            _ => None,
-        }
-    }
 }
 
 /// Which boundary a fluid particle's drag and resistance are counted against (the Yang & Lim
@@ -160,7 +31,7 @@ pub enum Subregion {
 
 /// The roughness layer: spheres of diameter `diameter` in a close-packed hexagonal layer,
 /// exposed `h_d` above the datum, with drag coefficient `c_d`, and the bed/wall ratio `k` of
-/// the Yang & Lim division lines (§4.2, §4.3).
+/// the Yang & Lim division lines (docs/rough-channel.md §4.2, §4.3).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Roughness {
     /// D (m).
@@ -173,7 +44,7 @@ pub struct Roughness {
     pub k: f64,
     /// Which form of the drag.
     pub variant: DragVariant,
-    /// Sampling of a_f: 0 = at the particle (§4.2 as written); > 0 = averaged over the
+    /// Sampling of a_f: 0 = at the particle (docs/rough-channel.md §4.2 as written); > 0 = averaged over the
     /// particle's layer of this thickness (dx), the first layer's from the datum, so that the
     /// layers' sum is ∫₀^{h_d} a_f ds = A_d/A_τ at any resolution (a *choice*: with dx ≳ h_d the
     /// point sample misses most of the layer, or all of it when dx > h_d).
@@ -181,8 +52,8 @@ pub struct Roughness {
     /// With `cell` set: charge the first layer's drag (cells reaching down to the datum) at the
     /// cap's own velocity, u(s) = u_p · min(s/s_p, 1) linear from zero at the datum to the
     /// particle's velocity u_p at its height s_p, instead of at u_p over the whole cap
-    /// (`sampling` 2; a *choice* of sphysics-rs, not the paper's: compat/flume/REPORT.md,
-    /// twenty-fifth session). Higher layers keep the layer average.
+    /// (`sampling` 2; a *choice* of sphysics-rs, not the paper's: docs/rough-channel.md
+    /// §4.2). Higher layers keep the layer average.
     pub profile: bool,
 }
 
@@ -299,7 +170,7 @@ impl Roughness {
         self.chord(s) / self.planar_area()
     }
 
-    /// The self-consistent default k = 1 + √(1 − 2H/B) (§4.3), for H ≤ B/2.
+    /// The self-consistent default k = 1 + √(1 − 2H/B) (docs/rough-channel.md §4.3), for H ≤ B/2.
     pub fn default_k(depth: f64, width: f64) -> f64 {
         1.0 + (1.0 - 2.0 * depth / width).max(0.0).sqrt()
     }
@@ -417,7 +288,7 @@ mod tests {
 
     #[test]
     fn roughness_geometry_matches_the_spec_table() {
-        // §4.2: A_d/A_τ = 0.250 (h_d = 8 mm), 0.167 (6 mm); A_τ = 541.3 mm²;
+        // docs/rough-channel.md §4.2: A_d/A_τ = 0.250 (h_d = 8 mm), 0.167 (6 mm); A_τ = 541.3 mm²;
         // a_f(0) = 43.1 and 39.5 1/m, mean a_f = 31.3 and 27.9 1/m.
         for (h_d, ratio, af0, mean) in [(0.008, 0.250, 43.1, 31.3), (0.006, 0.167, 39.5, 27.9)] {
             let r = layer(h_d);
@@ -479,39 +350,6 @@ mod tests {
         ] {
             assert!((Roughness::default_k(h, 0.46) - k).abs() < 5e-4, "{h}");
         }
-    }
-
-    #[test]
-    fn mixing_lengths_vanish_at_walls_and_follow_the_log_law_in_the_middle() {
-        let ml = MixingLength::new(0.044, 0.46);
-        for z in [0.0, 0.044, 0.05, -0.001] {
-            assert_eq!(ml.lengths(0.2, z), [0.0; 3], "z = {z}");
-        }
-        for y in [0.0, 0.46, -0.01] {
-            assert_eq!(ml.lengths(y, 0.02), [0.0; 3], "y = {y}");
-        }
-        // Middle zone (d_w ≥ d_b): all three equal κ z √(1 − z/H).
-        for z in [0.001, 0.01, 0.03, 0.043] {
-            let l = ml.lengths(0.23, z);
-            let lb = KAPPA * z * (1.0 - z / 0.044).sqrt();
-            for li in l {
-                assert!((li - lb).abs() < 1e-15, "{l:?} vs {lb}");
-            }
-        }
-        // Edge zone at d_w = 5 mm, z = 20 mm: l_x = l_y = κ F_s d_w, l_z = κ F_s √(z d_w).
-        let (y, z) = (0.005, 0.02);
-        let fs = (1.0 - z / 0.044f64).sqrt();
-        let l = ml.lengths(y, z);
-        assert!((l[0] - KAPPA * fs * y).abs() < 1e-15);
-        assert!((l[1] - KAPPA * fs * y).abs() < 1e-15);
-        assert!((l[2] - KAPPA * fs * (z * y).sqrt()).abs() < 1e-15);
-        // Continuous at the zone boundary d_w = d_b.
-        let a = ml.lengths(0.01 - 1e-9, 0.01);
-        let b = ml.lengths(0.01 + 1e-9, 0.01);
-        for k in 0..3 {
-            assert!((a[k] - b[k]).abs() < 1e-9);
-        }
-        assert_eq!(MixingLength::coefficient(&[1.0, 2.0, 3.0], 0, 2), 5.0);
     }
 
     #[test]
@@ -657,23 +495,6 @@ mod tests {
                 (mean / want - 1.0).abs() < 0.02,
                 "s = {s}: {mean} vs {want}"
             );
-        }
-    }
-
-    #[test]
-    fn a2_keeps_the_middle_zone_shear_length_and_a3_ignores_the_walls() {
-        let mut ml = MixingLength::new(0.044, 0.46);
-        let base = ml.lengths(0.23, 0.01);
-        ml.variant = MixingVariant::Anisotropic;
-        let a2 = ml.lengths(0.23, 0.01);
-        let c = |l: &[f64; 3]| MixingLength::coefficient(l, 0, 2);
-        assert!((c(&a2) / c(&base) - 1.0).abs() < 1e-12);
-        assert!((a2[0] / a2[2] - 2.30 / 1.27).abs() < 1e-12);
-        ml.variant = MixingVariant::BedOnly;
-        let z = 0.02;
-        let lb = KAPPA * z * (1.0 - z / 0.044f64).sqrt();
-        for l in ml.lengths(0.003, z) {
-            assert!((l - lb).abs() < 1e-15);
         }
     }
 }

@@ -70,15 +70,15 @@ impl Kinds {
     }
 
     /// Reads `INDAT` and, when present, `Floating_Bodies.txt` of a run folder (found by
-    /// [`crate::post::frames::input_file`]).
+    /// [`crate::io::input_file`]).
     pub fn read(dir: &Path) -> Result<Self> {
-        let d = Indat::read(&crate::post::frames::input_file(dir, "INDAT"))?;
+        let d = Indat::read(&crate::io::input_file(dir, "INDAT"))?;
         Self::read_with(dir, &d)
     }
 
     /// As [`Kinds::read`], with the run's INDAT already read.
     pub fn read_with(dir: &Path, d: &Indat) -> Result<Self> {
-        let fb = crate::post::frames::input_file(dir, "Floating_Bodies.txt");
+        let fb = crate::io::input_file(dir, "Floating_Bodies.txt");
         let f = if fb.exists() {
             Some(FloatingBodies::read(&fb)?)
         } else {

@@ -1,4 +1,4 @@
-//! The flume model reduced to one vertical column (ROUGH_CHANNEL_MODEL.md §8's 1D check): the
+//! The flume model reduced to one vertical column (the 1D check of docs/rough-channel.md §8): the
 //! middle zone of a uniform, infinitely wide open channel, discretised on the particle
 //! lattice. It gives the model's own steady profile and bulk velocity for a case (the
 //! equilibrium a 3D run relaxes towards, less the side walls' share of the resistance) and the
@@ -7,13 +7,13 @@
 //! Layers j = 1..N at z_j = j dx (the fluid lattice), U_0 = 0 at the datum (the DBC bed's top
 //! layer), no stress above the top layer. Between layers j and j + 1 the kinematic shear
 //! stress is τ/ρ = (ν + l² |G|) G with G = (U_{j+1} − U_j)/dx and l = κ z √(1 − z/H) at the
-//! interface (the middle-zone length of §3.2, where ½(l_x² + l_z²) = l_b²); each layer of
+//! interface (the middle-zone length of docs/rough-channel.md §3.2, where ½(l_x² + l_z²) = l_b²); each layer of
 //! thickness dx is driven by g_x and slowed by the roughness drag ½ C_d a_f(z_j) U_j |U_j|,
 //! with a_f sampled as the run samples it ([`Roughness::particle_density`]).
 //!
 //! SPHysics: none (sphysics-rs's flume diagnostics).
 
-use super::rough::Roughness;
+use super::roughness::Roughness;
 use crate::io::indat::{Indat, RoughChannel};
 
 /// One column of the flume model at the lattice spacing.
@@ -256,10 +256,10 @@ pub fn mean(u: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::solver::rough::DragVariant;
+    use crate::rough::roughness::DragVariant;
 
     fn condition(n: usize) -> Column {
-        // Table 1 via ROUGH_CHANNEL_MODEL.md §5.2 at the paper's dx.
+        // Table 1 via docs/rough-channel.md §5.2 at the paper's dx.
         let (dx, h, s0, hd) = match n {
             1 => (0.0015, 0.044, 0.004, 0.008),
             2 => (0.0015, 0.054, 0.004, 0.008),

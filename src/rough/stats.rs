@@ -1,4 +1,4 @@
-//! `sphysics stats`: the rough-flume statistics of ROUGH_CHANNEL_MODEL.md §6 and the
+//! `sphysics stats`: the rough-flume statistics of docs/rough-channel.md §6 and the
 //! diagnostics of §8, from a run folder (INDAT with the rough-channel block, the PART frames,
 //! DT and FLUME_FORCES).
 //!
@@ -8,7 +8,7 @@
 //! * **Bins** of Δ × Δ in (y, z) spanning the periodic length (a streamwise average); a bin's
 //!   value is the mean over every fluid particle in it and every frame in the window.
 //! * **Stresses** (Pa): the modelled SPS stress ρ τ_xz (and τ_xy), evaluated on each saved frame
-//!   with the run's own kernel and viscosity ([`crate::solver::run::stress_snapshot`]); the
+//!   with the run's own kernel and viscosity ([`crate::rough::frame::stress_snapshot`]); the
 //!   viscous ρ ν0 (∂u/∂z + ∂w/∂x); the resolved Reynolds stress −ρ(⟨uw⟩ − ⟨u⟩⟨w⟩) about the
 //!   bin mean. The "SPH shear stress" compared with the paper is SPS + viscous (§6.3).
 //!   Beside it, a priori, the stock Smagorinsky SPS stress (C_s = 0.12, SPHysics' Δl) of the
@@ -37,9 +37,10 @@ use crate::io::part::Particles;
 use crate::io::Dim;
 use crate::post::frames::{self, FrameKind};
 use crate::post::plot::{self, PlotSpec, Series, Style};
-use crate::solver::forces::PassConsts;
-use crate::solver::rough::{Roughness, Subregion, KAPPA};
-use crate::solver::run::CutForce;
+use crate::rough::frame::CutForce;
+use crate::rough::mixing::KAPPA;
+use crate::rough::roughness::{Roughness, Subregion};
+use crate::solver::config::sps_constants;
 use crate::solver::viscosity::sps_stress;
 
 /// The default of [`StatsOptions::w_min`]: a secondary-flow region counts when its smoothed
@@ -252,7 +253,7 @@ pub struct Summary {
     /// is in equilibrium.
     pub d1_thirds: [f64; 3],
     /// The steady Ū of the flume model reduced to one column at the run's dx, drag, ν and κ
-    /// ([`crate::solver::column::Column::steady`]; no side walls): the equilibrium the model
+    /// ([`crate::rough::column::Column::steady`]; no side walls): the equilibrium the model
     /// itself sets at this resolution, and the developed start's initial Ū. `None` without a
     /// drive down the slope.
     pub u_bulk_column: Option<f64>,
@@ -326,7 +327,7 @@ pub struct Summary {
     /// initial lattice).
     pub nearest_median_over_dx: f64,
     /// The streamwise force of the fluid on the bed by pair term — pressure, laminar, SPS
-    /// ([`crate::solver::run::boundary_force_split`]) — averaged over the frames (N).
+    /// ([`crate::rough::frame::boundary_force_split`]) — averaged over the frames (N).
     pub bed_force_terms: [f64; 3],
     /// The same on the side walls (N).
     pub wall_force_terms: [f64; 3],
@@ -334,7 +335,7 @@ pub struct Summary {
     /// over its particles, averaged over the frames (Pa). Hydrostatic: ρ0 g H, no spread.
     pub bed_pressure: [f64; 2],
     /// The streamwise force across horizontal cuts between the fluid layers
-    /// ([`crate::solver::run::layer_force_split`]), averaged over the frames.
+    /// ([`crate::rough::frame::layer_force_split`]), averaged over the frames.
     pub cuts: Vec<CutForce>,
 }
 
@@ -489,7 +490,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     let rho0 = f64::from(d.rho0);
     let nu = f64::from(d.viscos_val);
     // The stock Smagorinsky SPS of the same case, evaluated a priori on the frames' gradients.
-    let stock = PassConsts::of(&d, 3);
+    let (stock_smag, stock_blin) = sps_constants([d.dx, d.dy, d.dz], Dim::Three);
     let (width, depth) = (rough.width, rough.depth);
     let bin = o.bin.unwrap_or(5.0 / 3.0 * d.dx);
     if !(bin > 0.0 && bin.is_finite()) {
@@ -538,7 +539,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     let mut pairing = Spacing::default();
     let (mut bed_terms, mut wall_terms, mut bed_p) = ([0.0; 3], [0.0; 3], [0.0; 2]);
     // Cuts halfway between the lattice's fluid layers.
-    let cut_z = crate::solver::run::layer_cuts(rough.depth, d.dx);
+    let cut_z = crate::rough::frame::layer_cuts(rough.depth, d.dx);
     let mut cuts: Vec<CutForce> = cut_z
         .iter()
         .map(|&z| CutForce {
@@ -549,7 +550,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         .collect();
     for (t, f) in &chosen {
         let parts = Particles::read(&f.path, Some(Dim::Three))?;
-        let eval = crate::solver::run::Frame::<3>::new(&d, dir, &parts)?;
+        let eval = crate::rough::frame::SavedFrame::<3>::new(&d, dir, &parts)?;
         let snap = eval.stress_snapshot();
         let s = &snap.state;
         fluid_particles = s.len() - s.nb;
@@ -589,7 +590,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
                 sps_xy: rho * tau[(0, 1)],
                 visc_xz: rho * nu * (g[(0, 2)] + g[(2, 0)]),
                 visc_xy: rho * nu * (g[(0, 1)] + g[(1, 0)]),
-                stock_xz: rho * sps_stress(g, stock.smag, stock.blin)[(0, 2)],
+                stock_xz: rho * sps_stress(g, stock_smag, stock_blin)[(0, 2)],
             };
             section.add(&smp);
             centre.add(&smp);
@@ -751,7 +752,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         u_bulk_trend: u_trend,
         u_bulk_thirds: u_thirds,
         d1_thirds,
-        u_bulk_column: crate::solver::column::Column::of_run(&d, &rough)
+        u_bulk_column: crate::rough::column::Column::of_run(&d, &rough)
             .steady()
             .map(|e| e.u_bulk),
         u_bulk_measured: rough.u_bulk,

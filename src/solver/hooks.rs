@@ -1,0 +1,95 @@
+//! Stage hooks: the places in a time step where a scene's extra parts attach
+//! (docs/ARCHITECTURE.md §4). A step is made of force evaluations and updates
+//! (docs/solver/integrators.md); a hook runs
+//!
+//! * [`Hook::before_forces`]: at the start of each force evaluation, before the limits check
+//!   and the neighbour lists;
+//! * [`Hook::after_forces`]: after each force evaluation's pair pass, on the fresh rates —
+//!   body forces such as the roughness drag ([`crate::rough::drag`]), the per-body force
+//!   sums of floating bodies;
+//! * [`Hook::after_update`]: after an update of the positions, at the points [`Update`]
+//!   names — prescribed motion of gates, paddles and wedges at SPHysics' `movingObjects`
+//!   calls, particle shifting ([`crate::solver::shifting`]) after the whole step.
+//!
+//! A case that uses no hook has an empty list: the step runs exactly the code it would run
+//! without hooks. Hooks are called once per stage, never per particle pair.
+
+use super::step::Core;
+use crate::error::Result;
+
+/// Where in a step an update hook runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Update {
+    /// After the predictor's half step of the predictor–corrector and symplectic schemes,
+    /// before the second force evaluation. SPHysics: `movingObjects(0)`.
+    Predictor,
+    /// After the integrator's final update of the step. SPHysics: `movingObjects(1)`.
+    Corrector,
+    /// After the whole step, its next time step decided.
+    Step,
+}
+
+/// A part of a scene that acts on the particles at named stages of each step.
+pub trait Hook<const D: usize>: Send {
+    /// A name for logs.
+    fn name(&self) -> &'static str;
+
+    /// At the start of each force evaluation.
+    fn before_forces(&mut self, _core: &mut Core<D>) -> Result<()> {
+        Ok(())
+    }
+
+    /// After each force evaluation's pair pass (the rates are fresh in the state).
+    fn after_forces(&mut self, _core: &mut Core<D>) {}
+
+    /// After an update of the positions; `dt` is the step's time step.
+    fn after_update(&mut self, _core: &mut Core<D>, _at: Update, _dt: f64) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// The hooks of a run, in the order they are called.
+#[derive(Default)]
+pub struct Hooks<const D: usize> {
+    list: Vec<Box<dyn Hook<D>>>,
+}
+
+impl<const D: usize> Hooks<D> {
+    /// No hooks.
+    pub fn new() -> Self {
+        Self { list: Vec::new() }
+    }
+
+    /// Adds a hook after the others.
+    pub fn push(&mut self, h: Box<dyn Hook<D>>) {
+        self.list.push(h);
+    }
+
+    /// The hooks' names, in order.
+    pub fn names(&self) -> Vec<&'static str> {
+        self.list.iter().map(|h| h.name()).collect()
+    }
+
+    /// Calls every hook's [`Hook::before_forces`].
+    pub fn before_forces(&mut self, core: &mut Core<D>) -> Result<()> {
+        for h in &mut self.list {
+            h.before_forces(core)?;
+        }
+        Ok(())
+    }
+
+    /// Calls every hook's [`Hook::after_forces`].
+    pub fn after_forces(&mut self, core: &mut Core<D>) {
+        for h in &mut self.list {
+            h.after_forces(core);
+        }
+    }
+
+    /// Calls every hook's [`Hook::after_update`].
+    pub fn after_update(&mut self, core: &mut Core<D>, at: Update, dt: f64) -> Result<()> {
+        for h in &mut self.list {
+            h.after_update(core, at, dt)?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,128 @@
+//! The container and what happens to a particle that leaves it (docs/solver/boundaries.md §4
+//! and §5): the container limits from the boundary particles, the periodic images, the wrap
+//! of periodic particles and the parking of lost ones. SPHysics: `check_limits`.
+
+use super::config::RunConfig;
+use super::neighbours::Periodic;
+use super::State;
+use crate::error::{Error, Location, Result};
+use crate::io::options::Lattice;
+use nalgebra::SVector;
+use std::path::Path;
+
+/// SPHysics stops a run when this many particles leave the domain in one call.
+pub const MAX_LOST_AT_ONCE: usize = 100;
+
+/// The container of a run. SPHysics: `xmin_container`, `xmax_container`, `zmin_container`,
+/// `xtrash`.
+#[derive(Debug, Clone)]
+pub struct Domain<const D: usize> {
+    /// Lower container limits per axis (only the vertical one and the periodic ones are
+    /// checked from below).
+    pub min: [f64; D],
+    /// Upper container limits per axis (the vertical one is never checked: the grid grows).
+    pub max: [f64; D],
+    /// The periodic images.
+    pub periodic: Periodic<D>,
+    /// Where parked particles are put (x). SPHysics: `xtrash` = 2 (x_max + 0.1 h).
+    pub xtrash: f64,
+    /// Particles parked so far.
+    pub lost: usize,
+}
+
+impl<const D: usize> Domain<D> {
+    /// The container of the particles `s` (limits from the boundary particles, the x/y
+    /// periods extended by the lattice's `vnorm_mass` spacing, docs/solver/boundaries.md §4).
+    pub fn of(cfg: &RunConfig, s: &State<D>) -> Self {
+        let mut min = [f64::INFINITY; D];
+        let mut max = [f64::NEG_INFINITY; D];
+        for a in 0..s.nb {
+            for k in 0..D {
+                min[k] = min[k].min(s.x[a][k]);
+                max[k] = max[k].max(s.x[a][k]);
+            }
+        }
+        let vnorm = if cfg.lattice == Lattice::Bcc {
+            0.5
+        } else {
+            1.0
+        };
+        let mut periodic = Periodic::<D>::none();
+        for k in 0..D - 1 {
+            let axis = if D == 3 { k } else { 0 };
+            if cfg.periodic[axis] {
+                max[k] += vnorm * cfg.spacing[axis];
+                periodic.length[k] = max[k] - min[k];
+                periodic.min[k] = min[k];
+            }
+        }
+        let mut xmax_all = f64::NEG_INFINITY;
+        for x in &s.x {
+            xmax_all = xmax_all.max(x[0]);
+        }
+        Self {
+            min,
+            max,
+            periodic,
+            xtrash: 2.0 * (xmax_all + 0.1 * cfg.h),
+            lost: 0,
+        }
+    }
+
+    /// Parks the active fluid particles that left the container (at (xtrash, 0), at rest)
+    /// and wraps the periodic ones; the parked indices are appended to `parked` (their
+    /// integrator history is cleared by the integrator). Errors, as SPHysics stops, when
+    /// [`MAX_LOST_AT_ONCE`] or more leave in one call.
+    pub fn check(&mut self, s: &mut State<D>, parked: &mut Vec<usize>, file: &Path) -> Result<()> {
+        let mut ncases = 0;
+        for a in s.nb..s.len() {
+            if s.iflag[a] != 1 {
+                continue;
+            }
+            let x = s.x[a];
+            let vert = D - 1;
+            let mut out = x[vert] < self.min[vert];
+            let mut wrap = false;
+            for k in 0..vert {
+                if x[k] > self.max[k] || x[k] < self.min[k] {
+                    if self.periodic.length[k] > 0.0 && !out {
+                        wrap = true;
+                    } else {
+                        out = true;
+                    }
+                }
+            }
+            if out {
+                ncases += 1;
+                self.lost += 1;
+                s.iflag[a] = 0;
+                let mut p = SVector::<f64, D>::zeros();
+                p[0] = self.xtrash;
+                s.x[a] = p;
+                s.v[a] = SVector::zeros();
+                parked.push(a);
+            } else if wrap {
+                for k in 0..vert {
+                    let l = self.periodic.length[k];
+                    if l > 0.0 {
+                        if s.x[a][k] > self.max[k] {
+                            s.x[a][k] -= l;
+                        } else if s.x[a][k] < self.min[k] {
+                            s.x[a][k] += l;
+                        }
+                    }
+                }
+            }
+        }
+        if ncases >= MAX_LOST_AT_ONCE {
+            return Err(Error::Unsupported {
+                location: Location::new(file, 0),
+                message: format!(
+                    "{ncases} particles left the domain in one step (SPHysics stops at {})",
+                    MAX_LOST_AT_ONCE
+                ),
+            });
+        }
+        Ok(())
+    }
+}
