@@ -8,7 +8,10 @@
 //! Reals are kept in f64; where SPHysicsgen stores a variable as REAL(4) the generator rounds
 //! it (`as f32`) where that changes digits, and says so.
 
+mod flow;
 pub mod parse;
+pub mod questions;
+mod reader;
 pub mod transcript;
 
 use crate::fortran::ld_read::Warning;

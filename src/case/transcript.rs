@@ -16,7 +16,7 @@
 //!   an unknown kind goes with the next known line, and lines whose question never comes go at
 //!   the end.
 
-use super::parse::question_text;
+use super::questions::question_text;
 use super::{AnswerValue, Case, Geometry};
 use crate::fortran::ld_write::{self, Dialect};
 use crate::io::Dim;
@@ -958,7 +958,7 @@ pub fn render(case: &Case, log: &[String]) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::case::parse::question_ids;
+    use crate::case::questions::question_ids;
 
     #[test]
     fn every_question_has_an_echo_and_tables_name_known_ids() {

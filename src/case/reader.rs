@@ -1,0 +1,324 @@
+//! The answer reader under the question flow: the character checks a case file passes
+//! before it is read, and the `Parser`'s reading machinery — one question is one gfortran
+//! list-directed `read(*,*)`, recorded in the transcript, with the checks every menu and
+//! yes/no answer gets. The flow itself (which question comes when) is in [`super::flow`].
+
+use super::parse::ParseOptions;
+use super::questions::question_text;
+use super::{Answer, AnswerValue};
+use crate::error::{Error, Location, Result};
+use crate::fortran::ld_read::{Item, Kind, LdReader, Warning};
+use crate::io::Dim;
+use std::path::{Path, PathBuf};
+
+/// The text of the case file `path`: UTF-8 without NUL or other control bytes (other than
+/// tab, LF, CR and form feed), or a located error pointing at the first bad byte.
+pub(super) fn read_text(path: &Path) -> Result<String> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    let not_utf8 = std::str::from_utf8(&bytes).err().map(|e| e.valid_up_to());
+    let control = first_control(&bytes);
+    if let Some(pos) = not_utf8.filter(|&p| control.is_none_or(|c| p < c)) {
+        let found = format!("byte 0x{:02x} (not UTF-8)", bytes[pos]);
+        return Err(binary_error(path, &bytes, pos, found));
+    }
+    check_characters(path, &bytes)?;
+    String::from_utf8(bytes).map_err(|e| {
+        let pos = e.utf8_error().valid_up_to();
+        let found = format!("byte 0x{:02x} (not UTF-8)", e.as_bytes()[pos]);
+        binary_error(path, e.as_bytes(), pos, found)
+    })
+}
+
+/// Position of the first NUL or control byte other than tab, LF, CR and form feed.
+fn first_control(bytes: &[u8]) -> Option<usize> {
+    bytes
+        .iter()
+        .position(|&b| b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c))
+}
+
+/// Refuses NUL and control bytes other than tab, LF, CR and form feed.
+pub(super) fn check_characters(path: &Path, bytes: &[u8]) -> Result<()> {
+    match first_control(bytes) {
+        Some(pos) => {
+            let found = match bytes[pos] {
+                0 => "byte 0x00 (NUL)".to_string(),
+                b => format!("control byte 0x{b:02x}"),
+            };
+            Err(binary_error(path, bytes, pos, found))
+        }
+        None => Ok(()),
+    }
+}
+
+/// The located error for a bad byte at `pos` (line and column counted in bytes).
+fn binary_error(path: &Path, bytes: &[u8], pos: usize, found: String) -> Error {
+    let line = bytes[..pos].iter().filter(|&&b| b == b'\n').count() + 1;
+    let line_start = bytes[..pos]
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(0, |p| p + 1);
+    Error::parse(
+        Location::new(path, line).with_column(pos - line_start + 1),
+        "file content",
+        "UTF-8 text (a case file is text; comments may hold any UTF-8)",
+        found,
+    )
+}
+
+/// One answer: the items read (each knows its line and column).
+pub(super) struct Ans {
+    pub(super) items: Vec<Item>,
+}
+
+impl Ans {
+    /// Value `k` as an INTEGER (0 for a null value).
+    pub(super) fn int(&self, k: usize) -> i32 {
+        // The reader only accepts values that fit a default INTEGER.
+        self.items[k].int_or(0) as i32
+    }
+
+    /// Value `k` as a REAL (0 for a null value).
+    pub(super) fn real(&self, k: usize) -> f64 {
+        self.items[k].real_or(0.0)
+    }
+}
+
+/// An INTEGER answer: its value, location, and whether the file gave a null value.
+pub(super) struct Code {
+    pub(super) value: i32,
+    pub(super) loc: Location,
+    pub(super) line: usize,
+    pub(super) null: bool,
+}
+
+impl Code {
+    /// The answer as found in the file, for messages.
+    pub(super) fn found(&self) -> String {
+        if self.null {
+            "a null value (empty field or '/'), which keeps the default 0".to_string()
+        } else {
+            self.value.to_string()
+        }
+    }
+}
+
+/// The state of one walk of the question flow over one case file.
+pub(super) struct Parser<'o> {
+    pub(super) rd: LdReader,
+    pub(super) opts: &'o ParseOptions,
+    /// Folder of the case file ("" for a bare file name).
+    pub(super) dir: PathBuf,
+    pub(super) transcript: Vec<Answer>,
+    pub(super) warnings: Vec<Warning>,
+}
+
+impl<'o> Parser<'o> {
+    /// A walk over `text`, the content of `file`.
+    pub(super) fn new(file: &Path, text: &str, opts: &'o ParseOptions) -> Self {
+        Self {
+            rd: LdReader::new(file, text),
+            opts,
+            dir: file.parent().map(Path::to_path_buf).unwrap_or_default(),
+            transcript: Vec::new(),
+            warnings: Vec::new(),
+        }
+    }
+
+    /// Whether this is the SPHysicsgen_3D flow.
+    pub(super) fn three(&self) -> bool {
+        self.opts.dim == Dim::Three
+    }
+
+    /// The wording of question `id` in this flow (the id itself if it is missing from
+    /// `QUESTIONS`, which the tests rule out).
+    pub(super) fn text(&self, id: &'static str) -> &'static str {
+        question_text(id, self.opts.dim).unwrap_or(id)
+    }
+
+    /// The location of item `it`.
+    pub(super) fn loc(&self, it: &Item) -> Location {
+        self.rd.loc(it.line, Some(it.column))
+    }
+
+    /// The error for answer `it`: `field` names the question, then what was expected and found.
+    pub(super) fn reject(
+        &self,
+        it: &Item,
+        field: impl Into<String>,
+        expected: impl Into<String>,
+        found: impl Into<String>,
+    ) -> Error {
+        Error::parse(self.loc(it), field, expected, found)
+    }
+
+    /// The line of the last answer to question `id` (0 if none).
+    pub(super) fn line_of(&self, id: &str) -> usize {
+        self.transcript
+            .iter()
+            .rev()
+            .find(|a| a.question == id)
+            .map_or(0, |a| a.line)
+    }
+
+    /// Records a warning.
+    pub(super) fn warn(&mut self, location: Location, message: String) {
+        self.warnings.push(Warning { location, message });
+    }
+
+    // --- one read statement -------------------------------------------------------------------
+
+    /// Asks question `id`: one list-directed read of `vars`, recorded in the transcript.
+    pub(super) fn ask(&mut self, id: &'static str, vars: &[(&str, Kind)]) -> Result<Ans> {
+        let text = self.text(id);
+        let names: Vec<String> = if vars.len() == 1 {
+            vec![text.to_string()]
+        } else {
+            vars.iter().map(|(v, _)| format!("{text} [{v}]")).collect()
+        };
+        let fields: Vec<(&str, Kind)> = names
+            .iter()
+            .zip(vars)
+            .map(|(n, &(_, k))| (n.as_str(), k))
+            .collect();
+        let result = self.rd.read(&fields);
+        let mut warnings = self.rd.take_warnings();
+        if vars.len() > 1 {
+            // The reader lists every variable by its field name; name them once instead.
+            let full = names.join(", ");
+            let short = vars.iter().map(|v| v.0).collect::<Vec<_>>().join(", ");
+            for w in &mut warnings {
+                w.message = w
+                    .message
+                    .replace(&format!("({full})"), &format!("{text} ({short})"));
+            }
+            if let Err(Error::Parse(p)) = &result {
+                let mut p = p.clone();
+                for (n, v) in names.iter().zip(vars) {
+                    p.expected = p.expected.replace(n.as_str(), v.0);
+                }
+                self.warnings.extend(warnings);
+                return Err(Error::Parse(p));
+            }
+        }
+        self.warnings.extend(warnings);
+        let items = result?;
+        let values = items
+            .iter()
+            .zip(vars)
+            .map(|(it, &(_, k))| match k {
+                Kind::Int => AnswerValue::Int(it.int_or(0)),
+                Kind::Real => AnswerValue::Real(it.real_or(0.0)),
+                Kind::Str => AnswerValue::Str(it.str_or("")),
+            })
+            .collect();
+        let line = items.first().map_or(self.rd.line(), |it| it.line);
+        self.transcript.push(Answer {
+            question: id,
+            line,
+            values,
+        });
+        Ok(Ans { items })
+    }
+
+    /// One INTEGER.
+    pub(super) fn int(&mut self, id: &'static str) -> Result<Code> {
+        let a = self.ask(id, &[("", Kind::Int)])?;
+        Ok(Code {
+            value: a.int(0),
+            loc: self.loc(&a.items[0]),
+            line: a.items[0].line,
+            null: a.items[0].value.is_none(),
+        })
+    }
+
+    /// One REAL.
+    pub(super) fn real(&mut self, id: &'static str) -> Result<f64> {
+        Ok(self.ask(id, &[("", Kind::Real)])?.real(0))
+    }
+
+    /// N REALs named `names`.
+    pub(super) fn reals<const N: usize>(
+        &mut self,
+        id: &'static str,
+        names: [&str; N],
+    ) -> Result<[f64; N]> {
+        let vars: Vec<(&str, Kind)> = names.iter().map(|n| (*n, Kind::Real)).collect();
+        let a = self.ask(id, &vars)?;
+        Ok(std::array::from_fn(|k| a.real(k)))
+    }
+
+    /// An (x, y, z) answer: 3 values in 3D, (x, z) in 2D with y = 0.
+    pub(super) fn xyz(&mut self, id: &'static str, names: [&str; 3]) -> Result<[f64; 3]> {
+        if self.three() {
+            self.reals(id, names)
+        } else {
+            let [x, z] = self.reals(id, [names[0], names[2]])?;
+            Ok([x, 0.0, z])
+        }
+    }
+
+    /// A (min, max) pair.
+    pub(super) fn pair(&mut self, id: &'static str, names: [&str; 2]) -> Result<[f64; 2]> {
+        self.reals(id, names)
+    }
+
+    /// A menu answer that must be one of `allowed` (`what` names the menu in the message).
+    pub(super) fn code(&mut self, id: &'static str, allowed: &[i32], what: &str) -> Result<Code> {
+        let c = self.int(id)?;
+        if !allowed.contains(&c.value) {
+            return Err(Error::parse(
+                c.loc.clone(),
+                self.text(id),
+                format!(
+                    "{} (SPHysicsgen stops on any other {what})",
+                    list_codes(allowed)
+                ),
+                c.found(),
+            ));
+        }
+        Ok(c)
+    }
+
+    /// A yes/no answer: only 1 means yes (as in SPHysicsgen's `if (answer == 1)`); any value
+    /// other than 0 and 1 is taken as no, with a warning.
+    pub(super) fn yes(&mut self, id: &'static str) -> Result<bool> {
+        let c = self.int(id)?;
+        self.warn_if_not_yes_no(id, &c);
+        Ok(c.value == 1)
+    }
+
+    /// Warns when a yes/no answer is neither 0 nor 1.
+    pub(super) fn warn_if_not_yes_no(&mut self, id: &'static str, c: &Code) {
+        if c.value != 0 && c.value != 1 {
+            let text = self.text(id);
+            self.warn(
+                c.loc.clone(),
+                format!(
+                    "{text}: answer {} is taken as no (only 1 means yes)",
+                    c.value
+                ),
+            );
+        }
+    }
+}
+
+/// "1, 2, 3 or 5".
+pub(super) fn list_codes(codes: &[i32]) -> String {
+    let s: Vec<String> = codes.iter().map(i32::to_string).collect();
+    match s.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+        _ => s.join(""),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn code_lists() {
+        assert_eq!(list_codes(&[1, 2, 3, 5]), "1, 2, 3 or 5");
+        assert_eq!(list_codes(&[1, 2]), "1 or 2");
+        assert_eq!(list_codes(&[1]), "1");
+    }
+}
