@@ -1,8 +1,8 @@
 //! SPHysics Case files: the answer streams fed to SPHysicsgen_2D / SPHysicsgen_3D.
 //!
 //! [`Case`] is the typed result of walking the generator's question flow
-//! (`../shared/reference/FORMATS.md` §8.2 for 2D, §8.3 for 3D) over a case file with Fortran
-//! list-directed reads. Coordinates are always `[x, y, z]` (z vertical; y unused and 0 in 2D),
+//! (`docs/case-files.md §2` for 2D, §3 for 3D) over a case file with Fortran list-directed
+//! reads. Coordinates are always `[x, y, z]` (z vertical; y unused and 0 in 2D),
 //! so the generator is one dimension-generic code.
 //!
 //! Reals are kept in f64; where SPHysicsgen stores a variable as REAL(4) the generator rounds
@@ -69,10 +69,8 @@ pub struct Case {
     /// Mass of the dynamic boundary particles: 0 SPHysicsgen's (half of ρ dx dy dz, ρ the
     /// particle's initial density, for the fixed DBC particles), 1 the whole ρ dx dy dz, the
     /// fluid's, so that a bed particle receives the same acceleration from a pair force as
-    /// the fluid particle it pairs with
-    /// (`compat/flume/REPORT.md`, twenty-fifth and twenty-sixth sessions); the answers bc = 12
-    /// and 13 of a 3D rough flume, stored as `bc` = 2 with this 1. Only IPART's masses show it.
-    /// No SPHysics equivalent.
+    /// the fluid particle it pairs with; the answers bc = 12 and 13 of a 3D rough flume, stored
+    /// as `bc` = 2 with this 1. Only IPART's masses show it. No SPHysics equivalent.
     pub wall_mass: i32,
     /// DBC correction cadence (an answer of 0 becomes 1; 0 for repulsive BC). SPHysics:
     /// `ndt_DBCPerform`.
@@ -169,7 +167,7 @@ pub struct ShiftSpec {
     pub correction: i32,
 }
 
-/// The mixing-length SPS answers (`viscosity` = 4): ROUGH_CHANNEL_MODEL.md §3.2.
+/// The mixing-length SPS answers (`viscosity` = 4): `docs/rough-channel.md §3.2`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MixingSpec {
     /// 1 directional (default), 2 isotropic (A1), 3 anisotropic (A2), 4 bed only (A3).
@@ -180,7 +178,7 @@ pub struct MixingSpec {
 
 /// Answers of the rough flume geometry (geometry 4): a periodic open channel with a
 /// dynamic-boundary bed at z = 0 and side walls at y = 0 and y = B, driven by gravity tilted by
-/// the bed slope (ROUGH_CHANNEL_MODEL.md §5.3; paper axes (x, y, z) = our (x, z, y)).
+/// the bed slope (`docs/rough-channel.md §5.3`; paper axes (x, y, z) = our (x, z, y)).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FlumeGeometry {
     /// Periodic length L, width B, depth H above the numerical bed (m).
@@ -201,7 +199,7 @@ pub struct FlumeGeometry {
     pub reference: FlumeReference,
 }
 
-/// The roughness-drag answers: ROUGH_CHANNEL_MODEL.md §4.
+/// The roughness-drag answers: `docs/rough-channel.md §4`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RoughnessSpec {
     /// Sphere diameter D (m).
