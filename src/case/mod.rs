@@ -486,3 +486,10 @@ impl Geometry {
         }
     }
 }
+
+impl Region {
+    /// The region's bounds as given.
+    pub fn bounds(&self) -> ([f64; 3], [f64; 3]) {
+        (self.min, self.max)
+    }
+}

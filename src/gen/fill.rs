@@ -1,4 +1,4 @@
-//! Fluid placement: SPHysicsgen `fill_part` (ALGORITHMS.md §24.4) on SC or BCC lattices.
+//! Fluid placement: SPHysicsgen `fill_part` (`docs/generator.md §4`) on SC or BCC lattices.
 //!
 //! Region limits are snapped to the particle grid (x max and z max to the nearest grid line,
 //! z max clipped at h_SWL); the fill starts at the bed whatever ZMin says (a documented quirk
@@ -7,9 +7,17 @@
 //! IPART), and the y direction is treated like x.
 
 use super::objects::PaddleShape;
-use super::{nint, tan_r4, Builder, Consts, FilledRegion};
+use super::{nint, tan_r4, Builder, Consts};
 use crate::case::Region;
 use crate::io::Dim;
+
+/// The fill region actually used (limits snapped as `fill_part` does), for the boundary
+/// pressure correction.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct FilledRegion {
+    pub min: [f64; 3],
+    pub max: [f64; 3],
+}
 
 /// Places where `fill_part` puts no fluid.
 #[derive(Debug, Clone, Default)]
@@ -20,8 +28,8 @@ pub(crate) struct Exclusions {
     /// spacing.
     pub bodies: Vec<[f64; 6]>,
     /// Nothing under a trapezoid: clearance 0.75dz over the face toward the paddle and the
-    /// top (the case 7 IPART pins 0.75 there), 1.25dz over the far face (ALGORITHMS.md
-    /// §24.4; no fixture reaches it).
+    /// top (the case 7 IPART pins 0.75 there), 1.25dz over the far face (`docs/generator.md
+    /// §4`; no fixture reaches it).
     pub trapezoids: Vec<super::objects::Trapezoid>,
     /// Nothing inside the sliding wedge: x in [xs − ¼dx, x_end + ¼dx], z ≤ top + ½dz.
     pub wedge: Option<super::objects::Wedge>,
@@ -110,7 +118,7 @@ pub(crate) fn fill_part(
                 if excl.excludes(c, x1, y1, z1) {
                     continue;
                 }
-                // The SC point's tests (ALGORITHMS.md §24.4): above the bed by a quarter
+                // The SC point's tests (`docs/generator.md §4`): above the bed by a quarter
                 // spacing, under ZMax, inside the region's x (and y) limits.
                 let sc_ok = |x: f64, y: f64, z: f64| {
                     let hk2 = (x - n_ini as f64 * dx) * tb;

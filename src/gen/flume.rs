@@ -1,5 +1,6 @@
-//! The rough-bed flume (geometry 4; no SPHysicsgen equivalent): a periodic open channel of
-//! ROUGH_CHANNEL_MODEL.md §5.3 in our axes — x streamwise (periodic), y lateral, z vertical.
+//! The rough-bed flume (geometry 4; no SPHysicsgen equivalent; `docs/generator.md §9`): a
+//! periodic open channel of `docs/rough-channel.md §5.3` in our axes — x streamwise
+//! (periodic), y lateral, z vertical.
 //!
 //! * Bed: two dynamic-boundary layers at z = 0 and z = −dx, for 0 < y < B.
 //! * Side walls: two layers each at y ∈ {−dx, 0} and y ∈ {B, B + dx}, from z = −dx to four
@@ -13,8 +14,10 @@
 //! (x-major, then y, then z). L, B and H are rounded to whole spacings; the rounded values
 //! are logged and written to INDAT.
 
-use super::{nint, Builder, Consts};
-use crate::case::FlumeGeometry;
+use super::fill::FilledRegion;
+use super::{nint, rough_channel, Builder, Consts};
+use crate::case::{Case, FlumeGeometry};
+use crate::error::{Error, Location, Result};
 use crate::io::indat::RoughChannel;
 use crate::solver::column::Column;
 
@@ -85,8 +88,8 @@ pub(crate) fn walls(b: &mut Builder, c: &Consts, f: &FlumeGeometry, log: &mut Ve
 ///   column at the lattice spacing ([`Column::steady`]: the middle zone's mixing length, the
 ///   bed's roughness drag, no side walls), scaled so that its layer mean is Ū, or as it is
 ///   when Ū = 0. The column relaxes from the power law over several seconds at the coarse
-///   dx (`examples/flume_column.rs`; compat/flume/REPORT.md, sixteenth session), so a run
-///   started from it spends less of its 3–6 s window developing the profile.
+///   dx (`examples/flume_column.rs`), so a run started from it spends less of its 3–6 s
+///   window developing the profile.
 ///
 /// `rough` is the case's rough-channel block ([`super::rough_channel`]) and `nu` the laminar
 /// kinematic viscosity as INDAT holds it; both serve the developed start only. `None` when
@@ -137,4 +140,33 @@ pub(crate) fn fluid(b: &mut Builder, c: &Consts, f: &FlumeGeometry, speeds: &[f6
         }
     }
     ztop
+}
+
+/// The flume's water: the layer speeds of [`initial_speeds`], then [`fluid`]. Returns whether
+/// to correct the boundary pressure (always: every wall and bed particle below the water gets
+/// the hydrostatic density) and the region that correction uses (everything below the top
+/// fluid layer).
+pub(crate) fn water(
+    b: &mut Builder,
+    c: &Consts,
+    case: &Case,
+    f: &FlumeGeometry,
+) -> Result<(bool, Option<FilledRegion>)> {
+    let rough = rough_channel(case);
+    let nu = f64::from(case.viscos_val as f32);
+    let speeds = initial_speeds(c, f, rough.as_ref(), nu).ok_or_else(|| Error::Unsupported {
+        location: Location::new(&case.source, 0),
+        message: "the developed start (flume velocity m = 0): the one-column \
+                  model has no steady profile for this flume"
+            .to_string(),
+    })?;
+    let ztop = fluid(b, c, f, &speeds);
+    let big = f64::MAX;
+    Ok((
+        true,
+        Some(FilledRegion {
+            min: [-big; 3],
+            max: [big, big, ztop],
+        }),
+    ))
 }

@@ -1,17 +1,20 @@
-//! Objects inside the container: SPHysicsgen `obstacle` (and later `wall`, `trapezoid`,
-//! `gate`, `wavemaker`, bodies).
-//!
-//! Rectangular obstacle "with walls" (kind 2), as the real 3D case-5 IPART shows it: a single
-//! shell at the refined spacing d/ndens, swept in x; the first and last x planes are full
-//! faces, the planes between hold the two y faces (bed to top) and the top row between them;
-//! no bottom face (the container floor is under it). In 2D the same shell is one y slice:
-//! the two x faces and the top. A solid obstacle (kind 1) fills the refined lattice.
-//! A slope other than 90° leans the x faces: x shifts by z/tan(slope) (inferred).
+//! Objects inside the container, SPHysicsgen's 2D rules (`docs/generator.md §6`): rectangular
+//! obstacles and gates (whose rules also give the 3D ones), paddles, floating squares,
+//! trapezoids and the sliding wedge, with the shapes ([`PaddleShape`], [`Trapezoid`],
+//! [`Wedge`]) that the 3D sweeps ([`super::objects3d`]) and the fill exclusions also use.
 
+use super::builder::{run, Pointers};
 use super::{nint, Builder, Consts};
 use crate::io::Dim;
 
 /// One rectangular obstacle.
+///
+/// Rectangular obstacle "with walls" (kind 2), as the real 3D case-5 IPART shows it: a single
+/// shell at the refined spacing d/ndens, swept in x; the first and last x planes are full
+/// faces, the planes between hold the two y faces (bed to top) and the top row between them;
+/// no bottom face (the container floor is under it). In 2D the same shell is one y slice:
+/// the two x faces and the top. A solid obstacle (kind 1) fills the refined lattice.
+/// A slope other than 90° leans the x faces: x shifts by z/tan(slope) (inferred).
 pub(crate) fn rect_obstacle(
     b: &mut Builder,
     c: &Consts,
@@ -72,7 +75,7 @@ pub(crate) fn rect_obstacle(
     }
 }
 
-/// Paddle x position at height z. SPHysics: `X_extra` (ALGORITHMS.md §24.4, §24.6).
+/// Paddle x position at height z. SPHysics: `X_extra` (`docs/generator.md §4`, §6).
 ///
 /// Type 1 (piston): the centre. Type 2 (piston-flap): the paddle leans about a pivot
 /// `flap_length` under the bed, `X_c + ½(1 + (z − SWL)/(flap + SWL))·stroke`, with the
@@ -114,7 +117,7 @@ pub(crate) fn wavemaker(b: &mut Builder, c: &Consts, shape: &PaddleShape, z: [f6
                 [shape.x_at(zk), 0.0, zk]
             })
             .collect();
-        super::walls::run(b, &pts, super::walls::Pointers::Reverse);
+        run(b, &pts, Pointers::Reverse);
     } else {
         for k in k0..=k1 {
             let zk = k as f64 * dz;
@@ -147,19 +150,6 @@ pub(crate) fn gate(b: &mut Builder, c: &Consts, x: f64, y: [f64; 2], z: [f64; 2]
                 b.boundary([x + 0.5 * dx, yj + 0.5 * dy, (k as f64 + 0.5) * dz]);
             }
         }
-    }
-}
-
-/// An interior wall (2D): DBC-style double layer `(X, k dz)` and `(X + ½dx, (k + ½)dz)`
-/// from the bed to `Zwall`, whatever the boundary type (ALGORITHMS.md §24.6).
-pub(crate) fn interior_wall(b: &mut Builder, c: &Consts, x: f64, ztop: f64) {
-    let [dx, _, dz] = c.d;
-    let k1 = nint(ztop / dz);
-    for k in 0..=k1 {
-        b.boundary([x, 0.0, k as f64 * dz]);
-    }
-    for k in 0..k1 {
-        b.boundary([x + 0.5 * dx, 0.0, (k as f64 + 0.5) * dz]);
     }
 }
 
@@ -230,7 +220,7 @@ pub(crate) fn floating_square(b: &mut Builder, c: &Consts, s: &Square) {
             vels.push([f64::from(u), 0.0, f64::from(w)]);
         }
         let first = b.len();
-        super::walls::run(b, &run_pts, super::walls::Pointers::Forward);
+        run(b, &run_pts, Pointers::Forward);
         for (k, v) in vels.into_iter().enumerate() {
             b.vel[first + k] = v;
         }
@@ -243,7 +233,7 @@ pub(crate) fn floating_square(b: &mut Builder, c: &Consts, s: &Square) {
 /// duplicated). The face slopes are REAL(4) quotients of the REAL(4) corner coordinates; the
 /// top height is the seaward face's last height rounded to REAL(4); the landward face starts
 /// from that height at the REAL(4) top-end abscissa (all checked digit for digit against the
-/// case 7 IPART). DBC adds a second layer offset by (+½dx, +½dz) (ALGORITHMS.md §24.6,
+/// case 7 IPART). DBC adds a second layer offset by (+½dx, +½dz) (`docs/generator.md §6`,
 /// inferred: no fixture).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Trapezoid {
@@ -330,7 +320,7 @@ pub(crate) fn trapezoid(b: &mut Builder, c: &Consts, t: &Trapezoid) {
             .collect(),
     ];
     for f in &faces {
-        super::walls::run(b, f, super::walls::Pointers::Forward);
+        run(b, f, Pointers::Forward);
     }
     if c.bc == 2 {
         for f in &faces {
@@ -341,8 +331,8 @@ pub(crate) fn trapezoid(b: &mut Builder, c: &Consts, t: &Trapezoid) {
     }
 }
 
-/// The Raichlen sliding wedge (2D beach; ALGORITHMS.md §24.6, geometry inferred — no
-/// fixture): a right-angled block of length L and height H whose hypotenuse lies on the slope
+/// The Raichlen sliding wedge (2D beach; `docs/generator.md §6`, geometry inferred —
+/// no fixture): a right-angled block of length L and height H whose hypotenuse lies on the slope
 /// and whose top is `top` above the still-water level. Particles on its vertical (seaward)
 /// face at x = (int(xs/dxW) + 1)·dxW and on its top at z = (int(top/dzW) + 1)·dzW, on the
 /// wedge's own spacing; DBC adds a second layer half a spacing inside the block.
@@ -386,8 +376,8 @@ pub(crate) fn wedge(
         .map(|i| [x_face + i as f64 * dxw, 0.0, z_top])
         .collect();
     if c.bc == 1 {
-        super::walls::run(b, &face, super::walls::Pointers::Forward);
-        super::walls::run(b, &top_pts, super::walls::Pointers::Forward);
+        run(b, &face, Pointers::Forward);
+        run(b, &top_pts, Pointers::Forward);
     } else {
         for p in face.iter().chain(&top_pts) {
             b.boundary(*p);

@@ -1,126 +1,18 @@
-//! The 3D generator beyond the box: beach walls, paddles, gates, trapezoids, floating boxes
-//! and the sliding wedge, for SPHysicsgen_3D cases (the guide's 3D test cases 3, 4, 6, 7).
+//! Every 3D object of a box or a beach, for SPHysicsgen_3D cases (the guide's 3D test cases
+//! 3, 4, 6, 7): paddles, trapezoids, floating boxes and the sliding wedge
+//! (`docs/generator.md §8`). The 3D walls are in [`super::box_geometry`] and
+//! [`super::beach`]; rectangular obstacles and gates follow one rule in 2D and 3D
+//! ([`super::objects`]).
 //!
 //! No SPHysicsgen_3D output exists for these (only the case-5 box), so everything here is the
 //! 2D rule swept in y, with the choices stated on each item; the particle counts are checked
-//! against closed-form counts in `tests/gen_3d_guide.rs`.
-//!
-//! Repulsive walls are planes of particles with four neighbour pointers (i−1, i+1 along the
-//! first in-plane axis t, j−1, j+1 along the second s, self at the edges) ordered so that
-//! n = t × s points into the fluid (guide §2.x: NORMALS 3D).
+//! against closed-form counts in `tests/gen_3d_guide.rs`. Repulsive objects are planes of
+//! particles with four neighbour pointers ([`plane`]).
 
+use super::beach::BeachBed;
+use super::builder::plane;
 use super::objects::{PaddleShape, Trapezoid};
-use super::{nint, tan_r4, Builder, Consts};
-use crate::case::BeachGeometry;
-
-/// Adds a plane of `na × nb` points `at(a, b)` (b fastest) with pointers: i along a when
-/// `t_is_a`, else along b; j along the other.
-pub(crate) fn plane(
-    bld: &mut Builder,
-    na: i64,
-    nb: i64,
-    t_is_a: bool,
-    at: &dyn Fn(i64, i64) -> [f64; 3],
-) {
-    let base = bld.len() as i64 + 1;
-    let idx = |a: i64, b: i64| base + a * nb + b;
-    for a in 0..na {
-        for b in 0..nb {
-            let (am, ap) = (idx((a - 1).max(0), b), idx((a + 1).min(na - 1), b));
-            let (bm, bp) = (idx(a, (b - 1).max(0)), idx(a, (b + 1).min(nb - 1)));
-            let ptr = if t_is_a {
-                [am, ap, bm, bp]
-            } else {
-                [bm, bp, am, ap]
-            };
-            bld.boundary_with4(at(a, b), ptr);
-        }
-    }
-}
-
-/// Where the slope starts and its tangent.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Bed {
-    pub x_start: f64,
-    pub tan_beta: f64,
-}
-
-/// 3D beach walls: front and back (unless periodic in y), left (unless a wavemaker replaces
-/// it), right (from the slope top), flat bed, slope — repulsive single planes or DBC
-/// staggered double planes.
-pub(crate) fn beach_walls(bld: &mut Builder, c: &Consts, g: &BeachGeometry) -> Bed {
-    let [dx, dy, dz] = c.d;
-    let n = nint(f64::from(g.l[0] as f32) / dx);
-    let m = nint(f64::from(g.l[1] as f32) / dy);
-    let l = nint(f64::from(g.l[2] as f32) / dz);
-    let tb = f64::from(tan_r4(g.slope_deg));
-    let vlx1 = f64::from(g.flat_length as f32);
-    let n1 = if c.bc == 1 {
-        (vlx1 / dx) as i64
-    } else {
-        nint(vlx1 / dx)
-    };
-    let n_start = if c.bc == 1 { n1 + 1 } else { n1 };
-    let bed = |i: i64| (i - n_start).max(0) as f64 * dx * tb;
-    let k0 = nint(bed(n) / dz);
-    let dbc = c.bc == 2;
-    // front (y = 0, n = +y: t along z, s along x) and back (n = −y: t along x, s along z)
-    if g.periodic[1] == 0 {
-        for (yw, yo, front) in [
-            (0.0, -0.5 * dy, true),
-            (m as f64 * dy, (m as f64 + 0.5) * dy, false),
-        ] {
-            plane(bld, n + 1, l + 1, !front, &|a, b| {
-                [a as f64 * dx, yw, b as f64 * dz]
-            });
-            if dbc {
-                plane(bld, n, l + 1, !front, &|a, b| {
-                    [(a as f64 + 0.5) * dx, yo, (b as f64 - 0.5) * dz]
-                });
-            }
-        }
-    }
-    // left (n = +x: t along y, s along z), right (n = −x: t along z, s along y)
-    for (left, xw, xo, kk) in [
-        (true, 0.0, -0.5 * dx, 0),
-        (false, n as f64 * dx, (n as f64 + 0.5) * dx, k0),
-    ] {
-        if left && g.wavemaker_added == 1 {
-            continue;
-        }
-        plane(bld, m + 1, l - kk + 1, left, &|a, b| {
-            [xw, a as f64 * dy, (b + kk) as f64 * dz]
-        });
-        if dbc {
-            plane(bld, m, l - kk + 1, left, &|a, b| {
-                [xo, (a as f64 + 0.5) * dy, (b + kk) as f64 * dz - 0.5 * dz]
-            });
-        }
-    }
-    // bed: flat part then slope (n = +z: t along x, s along y)
-    let (f0, f1) = if dbc { (1, n1 - 1) } else { (0, n1) };
-    plane(bld, f1 - f0 + 1, m + 1, true, &|a, b| {
-        [(a + f0) as f64 * dx, b as f64 * dy, 0.0]
-    });
-    let (s0, s1) = if dbc { (n1 + 1, n - 1) } else { (n_start, n) };
-    plane(bld, s1 - s0 + 1, m + 1, true, &|a, b| {
-        let i = a + s0;
-        [i as f64 * dx, b as f64 * dy, bed(i)]
-    });
-    if dbc {
-        plane(bld, n, m, true, &|a, b| {
-            [
-                (a as f64 + 0.5) * dx,
-                (b as f64 + 0.5) * dy,
-                bed(a) - 0.5 * dz,
-            ]
-        });
-    }
-    Bed {
-        x_start: n_start as f64 * dx,
-        tan_beta: tb,
-    }
-}
+use super::{nint, Builder, Consts};
 
 /// A 3D paddle: the 2D column at each y line between YYmin and YYmax (n = +x).
 pub(crate) fn wavemaker(
@@ -235,7 +127,7 @@ pub(crate) fn wedge(
     dw: [f64; 3],
     width: f64,
     ly: f64,
-    bed: Bed,
+    bed: BeachBed,
 ) {
     let (dxw, dyw, dzw) = (dw[0], dw[1], dw[2]);
     let y0 = 0.5 * (ly - width);
