@@ -1,5 +1,6 @@
 //! Boundary normals for repulsive walls (iBC = 1): SPHysicsgen `normals_Calc_2D` and the
-//! `NORMALS.init` file it writes (ALGORITHMS.md §17.1, §24.6; FORMATS.md §5.3).
+//! `NORMALS.init` file it writes (`docs/solver/boundaries.md §2`, `docs/generator.md §6`;
+//! `docs/formats.md §2`).
 //!
 //! # The computation (reverse-engineered from the fixtures)
 //!
@@ -10,8 +11,8 @@
 //! 2. **Ends mirror in REAL(8).** When k is its own i−1 pointer, `b = REAL(4)(2·r_k − r_next)`;
 //!    when it is its own i+1 pointer, `f = REAL(4)(2·r_k − r_prev)`. The mirror point is formed
 //!    from the REAL(8) positions and only then rounded.
-//! 3. **Tangent in REAL(4).** `D = (f − c) + (c − b)` (d_f + d_b, §17.1),
-//!    `|D| = sqrt(Dx·Dx + Dz·Dz)`, all in single precision.
+//! 3. **Tangent in REAL(4).** `D = (f − c) + (c − b)` (d_f + d_b,
+//!    `docs/solver/boundaries.md §2`), `|D| = sqrt(Dx·Dx + Dz·Dz)`, all in single precision.
 //! 4. **Normal.** `xnb = −Dz/|D|`, `znb = Dx/|D|`: the tangent turned +90°, so the fluid lies to
 //!    the left of the walk from i−1 to i+1. Each component is a REAL(4) division by |D|, not a
 //!    multiplication by 1/|D|.
@@ -34,7 +35,7 @@
 //!   prints `0.00000000E+00` for znb (Dx = +0). The floating squares' faces follow the same rule.
 //! * **Not separable.** `D = r_next − r_prev` in one subtraction gives the same bits as
 //!   d_f + d_b on every fixture line: the neighbours are close enough that the partial
-//!   differences are exact. We follow §17.1's d_f + d_b.
+//!   differences are exact. We follow the d_f + d_b of `docs/solver/boundaries.md §2`.
 //!
 //! With the generator's exact REAL(8) inputs, every line of the three fixtures is reproduced
 //! byte for byte. The unit tests below rebuild those inputs. The slope is
@@ -45,11 +46,11 @@
 //!
 //! # 3D (no fixture exists)
 //!
-//! The guide's formula (§26), with the same precision rules: `t` from the i pointers and `s`
-//! from the j pointers, each normalised as above. Then `n = t × s` in REAL(4), not
-//! renormalised: it is a unit vector (to rounding) only when t ⟂ s.
+//! The guide's formula (`docs/generator.md §8`), with the same precision rules: `t` from the
+//! i pointers and `s` from the j pointers, each normalised as above. Then `n = t × s` in
+//! REAL(4), not renormalised: it is a unit vector (to rounding) only when t ⟂ s.
 //!
-//! # Default pointers (§24.6)
+//! # Default pointers (`docs/generator.md §6`)
 //!
 //! A particle whose i−1 and i+1 pointers are both 0 gets sequential pointers (k−1, k+1). The
 //! exceptions are self-pointers at the ends of the fixed and the moving ranges: particles 1 and
@@ -131,8 +132,9 @@ pub(crate) fn normals_2d(pos: &[[f64; 3]], prev: &[i64], next: &[i64]) -> Vec<[f
 }
 
 /// The 3D normals and tangents (`xnb ynb znb xtb ytb ztb xsb ysb zsb`), computed with the
-/// guide's formula (§26): `t = (r_{i+1} − r_{i−1})/|·|`, `s = (r_{j+1} − r_{j−1})/|·|`,
-/// `n = t × s`. Returns `[n, t, s]` per particle, as REAL(4) values in f64.
+/// guide's formula (`docs/generator.md §8`): `t = (r_{i+1} − r_{i−1})/|·|`,
+/// `s = (r_{j+1} − r_{j−1})/|·|`, `n = t × s`. Returns `[n, t, s]` per particle, as REAL(4)
+/// values in f64.
 ///
 /// This follows the 2D precision rules: REAL(4) neighbours, self-pointers mirrored in REAL(8),
 /// REAL(4) differences, lengths and products. n is not renormalised; it has unit length when
@@ -175,11 +177,11 @@ pub(crate) fn normals_3d(
         .collect()
 }
 
-/// Resolves default pointers (SPHysicsgen `normals_Calc_2D`, §24.6). A particle whose i−1 and
-/// i+1 pointers are both 0 gets k−1 and k+1, except at the ends of the ranges 1..=nbf (fixed)
-/// and nbf+1..=nb (moving). There it gets self-pointers: i−1 = k at k = 1 and k = nbf+1, and
-/// i+1 = k at k = nbf and k = nb. Other pointers are returned unchanged. The pointers are
-/// 1-based and nb = `prev.len()`.
+/// Resolves default pointers (SPHysicsgen `normals_Calc_2D`, `docs/generator.md §6`). A
+/// particle whose i−1 and i+1 pointers are both 0 gets k−1 and k+1, except at the ends of the
+/// ranges 1..=nbf (fixed) and nbf+1..=nb (moving). There it gets self-pointers: i−1 = k at
+/// k = 1 and k = nbf+1, and i+1 = k at k = nbf and k = nb. Other pointers are returned
+/// unchanged. The pointers are 1-based and nb = `prev.len()`.
 pub(crate) fn default_pointers(prev: &[i64], next: &[i64], nbf: usize) -> (Vec<i64>, Vec<i64>) {
     let nb = prev.len();
     let mut p = prev.to_vec();
