@@ -8,7 +8,7 @@
 //! * Fluid: a simple cubic lattice at x = (i + ½) dx, y = j dx (1 ≤ j < B/dx),
 //!   z = k dx (1 ≤ k ≤ H/dx), hydrostatic density below the top layer, velocity
 //!   U = U_max (z/H)^(1/m), U_max = Ū (m + 1)/m, or with m = 0 the one-column model's steady
-//!   profile ([`initial_speeds`]).
+//!   profile (`initial_speeds`).
 //!
 //! Particle order: bed, left wall, right wall (each x-major, then y, then z), then fluid
 //! (x-major, then y, then z). L, B and H are rounded to whole spacings; the rounded values

@@ -22,7 +22,7 @@ impl Parser<'_> {
         Ok(())
     }
 
-    /// riemann, [riemann > 0] iTVD, beta_lim.
+    /// riemann, \[riemann > 0\] iTVD, beta_lim.
     pub(super) fn riemann(&mut self, c: &mut Case) -> Result<()> {
         let r = self.int("riemann")?;
         c.riemann = r.value;
