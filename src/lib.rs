@@ -17,19 +17,16 @@
 
 #![warn(missing_docs)]
 
+pub mod app;
 pub mod case;
-pub mod cli;
-pub mod compat;
 pub mod constants;
 pub mod error;
 pub mod fortran;
 pub mod gen;
-pub mod info;
 pub mod io;
 pub mod post;
 pub mod rough;
 pub mod solver;
-pub mod tradeoff;
 
 #[cfg(test)]
 mod test_rng;

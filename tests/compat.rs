@@ -5,14 +5,14 @@
 
 mod common;
 
-use sphysics::compat::{render, run_suite, Stage, SuiteOptions, Verdict};
+use sphysics::app::compat::{render, run_suite, Stage, SuiteOptions, Verdict};
 use sphysics::post::diff::ToleranceFile;
 use std::path::Path;
 
-fn suite(only: &[&str], stages: Vec<Stage>) -> Vec<sphysics::compat::Row> {
+fn suite(only: &[&str], stages: Vec<Stage>) -> Vec<sphysics::app::compat::Row> {
     let tol = ToleranceFile::parse(
         Path::new("compat/tolerances.toml"),
-        sphysics::cli::DEFAULT_TOLERANCES,
+        sphysics::post::diff::DEFAULT_TOLERANCES,
     )
     .unwrap();
     run_suite(

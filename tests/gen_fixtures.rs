@@ -31,7 +31,7 @@ fn compare(
     ));
     g.write(&out).unwrap();
     let mut diffs = Vec::new();
-    for d in sphysics::compat::gen_file_diffs(&out, gen_dir, skip_indat_records) {
+    for d in sphysics::app::compat::gen_file_diffs(&out, gen_dir, skip_indat_records) {
         let Some(&k) = d.lines.first() else {
             continue;
         };

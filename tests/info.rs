@@ -4,7 +4,7 @@
 
 mod common;
 
-use sphysics::info::summarize_all;
+use sphysics::app::info::summarize_all;
 use std::process::Command;
 
 /// The number after `key` in a README line such as `np = 5123   nb = 801`.

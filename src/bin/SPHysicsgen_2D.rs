@@ -3,11 +3,5 @@
 #![allow(non_snake_case)]
 
 fn main() {
-    std::process::exit(sphysics::cli::main_with([
-        "SPHysicsgen_2D",
-        "gen",
-        "--dim",
-        "2",
-        "-",
-    ]));
+    std::process::exit(sphysics::app::generate::legacy(sphysics::io::Dim::Two));
 }

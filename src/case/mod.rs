@@ -18,6 +18,11 @@ use crate::fortran::ld_read::Warning;
 use crate::io::Dim;
 use std::path::PathBuf;
 
+/// The most particles a case may ask the generator to place (SPHysicsgen's own limit is
+/// 300,000; sphysics-rs allows far more, but refuses sizes that could only come from a typing
+/// error), checked while the answers are read and again by the generator.
+pub const MAX_PARTICLES: f64 = 2.0e8;
+
 /// A whole case file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Case {
@@ -36,7 +41,7 @@ pub struct Case {
     pub density_filter: i32,
     /// Filter cadence (0 when no filter). SPHysics: `ndt_FilterPerform`.
     pub ndt_filter_perform: i32,
-    /// Particle shifting after each step ([`crate::solver::shifting`]): the answer
+    /// Particle shifting after each step (docs/solver/shifting.md): the answer
     /// `density_filter` + 10 (Taylor velocity correction) or + 20 (momentum-conserving pair
     /// correction) of a 3D rough flume, then its coefficients. No SPHysics equivalent.
     pub shifting: Option<ShiftSpec>,
@@ -63,7 +68,7 @@ pub struct Case {
     /// Wall viscosity (repulsive BC; 0 otherwise). SPHysics: `visc_wall`.
     pub visc_wall: f64,
     /// Density of the dynamic boundary particles: 0 continuity (SPHysics), 1 the continuity
-    /// equation's exact integral ([`crate::solver::boundary::WallDensity`]); the answer
+    /// equation's exact integral ([`crate::io::options::WallDensity`]); the answer
     /// bc = 3 of a 3D rough flume, stored as `bc` = 2 with this 1. No SPHysics equivalent.
     pub wall_density: i32,
     /// Mass of the dynamic boundary particles: 0 SPHysicsgen's (half of ρ dx dy dz, ρ the
@@ -191,7 +196,7 @@ pub struct FlumeGeometry {
     /// bulk velocity the developed profile is scaled to (0: the profile's own).
     pub u_bulk: f64,
     /// Power-law exponent m (U_max = Ū (m + 1)/m); 0 selects the developed start, the
-    /// steady profile of the flume model reduced to one column ([`crate::solver::column`]).
+    /// steady profile of the flume model reduced to one column ([`crate::rough::column`]).
     pub m: f64,
     /// The roughness layer (None when D or h_d is 0).
     pub roughness: Option<RoughnessSpec>,

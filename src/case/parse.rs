@@ -19,33 +19,10 @@
 
 pub use super::questions::{question_ids, question_text};
 use super::reader::{check_characters, read_text, Parser};
+pub use super::reader::{FbType, ParseOptions};
 use super::Case;
 use crate::error::Result;
-use crate::io::Dim;
 use std::path::Path;
-
-/// Whether the 3D floating-body block starts with a "Type of Floating Object" question
-/// (`docs/case-files.md §4`, note N1: unresolved). 2D always asks it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum FbType {
-    /// A body block whose first line holds exactly one integer value starts with the type
-    /// answer; otherwise it starts with the dimensions (which always hold three values).
-    #[default]
-    Auto,
-    /// Every 3D body block starts with the type answer.
-    Yes,
-    /// No 3D body block has a type answer (type 1, square, as in the guide's table 6).
-    No,
-}
-
-/// How to read a case file.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct ParseOptions {
-    /// Which generator's questions to follow: SPHysicsgen_2D or SPHysicsgen_3D.
-    pub dim: Dim,
-    /// The 3D floating-body type question (ignored in 2D).
-    pub fbtype: FbType,
-}
 
 /// Parses the text of a case file (`file` names it in errors and is where relative paddle file
 /// names are looked up first).

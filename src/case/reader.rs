@@ -3,13 +3,35 @@
 //! list-directed `read(*,*)`, recorded in the transcript, with the checks every menu and
 //! yes/no answer gets. The flow itself (which question comes when) is in [`super::flow`].
 
-use super::parse::ParseOptions;
 use super::questions::question_text;
 use super::{Answer, AnswerValue};
 use crate::error::{Error, Location, Result};
 use crate::fortran::ld_read::{Item, Kind, LdReader, Warning};
 use crate::io::Dim;
 use std::path::{Path, PathBuf};
+
+/// Whether the 3D floating-body block starts with a "Type of Floating Object" question
+/// (`docs/case-files.md §4`, note N1: unresolved). 2D always asks it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FbType {
+    /// A body block whose first line holds exactly one integer value starts with the type
+    /// answer; otherwise it starts with the dimensions (which always hold three values).
+    #[default]
+    Auto,
+    /// Every 3D body block starts with the type answer.
+    Yes,
+    /// No 3D body block has a type answer (type 1, square, as in the guide's table 6).
+    No,
+}
+
+/// How to read a case file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct ParseOptions {
+    /// Which generator's questions to follow: SPHysicsgen_2D or SPHysicsgen_3D.
+    pub dim: Dim,
+    /// The 3D floating-body type question (ignored in 2D).
+    pub fbtype: FbType,
+}
 
 /// The text of the case file `path`: UTF-8 without NUL or other control bytes (other than
 /// tab, LF, CR and form feed), or a located error pointing at the first bad byte.

@@ -5,20 +5,12 @@
 use super::builder::{plane, run, Pointers};
 use super::contents::Records;
 use super::fill::{self, Exclusions, FilledRegion};
+use super::objects::BeachBed;
 use super::walls::{dbc_bottom, dbc_left, dbc_right, repulsive_left, repulsive_right};
 use super::{nint, objects, objects3d, tan_r4, unsupported, Builder, Consts};
 use crate::case::{BeachGeometry, Case};
 use crate::error::Result;
 use crate::io::Dim;
-
-/// Where the beach slope starts and how steep it is.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct BeachBed {
-    /// x where the slope starts (bed height 0 there).
-    pub x_start: f64,
-    /// tan β as SPHysicsgen holds it (REAL(4)).
-    pub tan_beta: f64,
-}
 
 /// The beach's walls; returns where its slope starts.
 pub(super) fn walls(

@@ -4,8 +4,9 @@
 //! `p_boundaries` / `correct_p_boundaries`, `docs/generator.md §5`).
 
 use super::fill::FilledRegion;
-use super::{unsupported, Builder, G};
+use super::{unsupported, Builder};
 use crate::case::Case;
+use crate::constants::G;
 use crate::error::Result;
 use crate::io::Dim;
 

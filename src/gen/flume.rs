@@ -19,7 +19,7 @@ use super::{nint, rough_channel, Builder, Consts};
 use crate::case::{Case, FlumeGeometry};
 use crate::error::{Error, Location, Result};
 use crate::io::indat::RoughChannel;
-use crate::solver::column::Column;
+use crate::rough::column::Column;
 
 /// The lattice of a flume: counts of spacings along x, y and z.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

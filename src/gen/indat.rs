@@ -2,8 +2,9 @@
 //! mixing-length SPS or the rough flume) and matlabin, from the answers and the particle
 //! counts (`docs/generator.md §1`; `docs/formats.md §2`).
 
-use super::{flume, Consts, G};
+use super::{flume, Consts};
 use crate::case::{Case, Geometry};
+use crate::constants::G;
 use crate::fortran::ld_write::Dialect;
 use crate::io::indat::{ExtraRecord, Indat, RoughChannel};
 use crate::io::matlabin::Matlabin;
@@ -12,7 +13,7 @@ use crate::io::Dim;
 /// The rough-channel INDAT block of a case that uses the mixing-length SPS or the flume.
 pub fn rough_channel(case: &Case) -> Option<RoughChannel> {
     let mixing = case.mixing.map_or(0, |m| m.variant);
-    let kappa = case.mixing.map_or(crate::solver::rough::KAPPA, |m| m.kappa);
+    let kappa = case.mixing.map_or(crate::rough::mixing::KAPPA, |m| m.kappa);
     let g = f64::from(G);
     match &case.geometry {
         Geometry::Flume(f) => {
@@ -33,7 +34,7 @@ pub fn rough_channel(case: &Case) -> Option<RoughChannel> {
                     if r.k > 0.0 {
                         r.k
                     } else {
-                        crate::solver::rough::Roughness::default_k(f.l[2], width)
+                        crate::rough::roughness::Roughness::default_k(f.l[2], width)
                     }
                 }),
                 drag: r.map_or(0, |r| r.variant),

@@ -52,9 +52,6 @@ use crate::io::wavemaker::Wavemaker;
 use crate::io::Dim;
 use std::path::Path;
 
-/// Gravity used by SPHysicsgen (REAL(4)). SPHysics: `g`.
-pub const G: f32 = 9.81;
-
 /// Everything SPHysicsgen writes for one case.
 #[derive(Debug, Clone)]
 pub struct Generated {
@@ -98,9 +95,7 @@ pub(crate) fn tan_r4(deg: f64) -> f32 {
     (f64::from(deg as f32) * std::f64::consts::PI / 180.0).tan() as f32
 }
 
-/// The most particles the generator will place (SPHysicsgen's own limit is 300,000; we allow
-/// far more, but refuse sizes that could only come from a typing error).
-pub const MAX_PARTICLES: f64 = 2.0e8;
+pub use crate::case::MAX_PARTICLES;
 
 /// Refuses spacings and extents that would make the generator loop forever or exhaust memory
 /// (a zero or negative spacing, a non-positive box, an absurd particle count).

@@ -7,6 +7,15 @@ use super::builder::{run, Pointers};
 use super::{nint, Builder, Consts};
 use crate::io::Dim;
 
+/// Where the beach slope starts and how steep it is.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct BeachBed {
+    /// x where the slope starts (bed height 0 there).
+    pub x_start: f64,
+    /// tan β as SPHysicsgen holds it (REAL(4)).
+    pub tan_beta: f64,
+}
+
 /// One rectangular obstacle.
 ///
 /// Rectangular obstacle "with walls" (kind 2), as the real 3D case-5 IPART shows it: a single

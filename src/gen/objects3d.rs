@@ -9,9 +9,8 @@
 //! against closed-form counts in `tests/gen_3d_guide.rs`. Repulsive objects are planes of
 //! particles with four neighbour pointers ([`plane`]).
 
-use super::beach::BeachBed;
 use super::builder::plane;
-use super::objects::{PaddleShape, Trapezoid};
+use super::objects::{BeachBed, PaddleShape, Trapezoid};
 use super::{nint, Builder, Consts};
 
 /// A 3D paddle: the 2D column at each y line between YYmin and YYmax (n = +x).

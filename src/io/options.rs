@@ -207,8 +207,10 @@ option_codes! {
 option_codes! {
     /// How the three mixing lengths follow from the boundary distances (docs/rough-channel.md
     /// §3.2). Rough-channel block: `mixing` (0 = no mixing length).
+    #[derive(Default)]
     MixingVariant, "mixing" {
         /// l_x = l_lat = κ F_s m, l_vert = κ F_s √(d_b m), m = min(d_b, d_w).
+        #[default]
         Directional = 1, "directional";
         /// A1: every length κ F_s m.
         Isotropic = 2, "isotropic (A1)";
@@ -222,9 +224,11 @@ option_codes! {
 option_codes! {
     /// How the roughness drag is applied (docs/rough-channel.md §4.2). Rough-channel block:
     /// `drag`.
+    #[derive(Default)]
     DragVariant, "drag" {
         /// Layer-uniform drag on the wall-parallel velocity, bed and wall split by the
         /// division lines.
+        #[default]
         Layer = 0, "layer";
         /// B1: |u| is the full speed.
         FullSpeed = 1, "full speed (B1)";
@@ -263,29 +267,13 @@ option_codes! {
 option_codes! {
     /// How a shifted particle's velocity follows it (docs/solver/shifting.md §2).
     /// Rough-channel block: `shift_correction`.
+    #[derive(Default)]
     ShiftCorrection, "shift_correction" {
         /// u_a += (∇u)_a δr_a: first order, not momentum-conserving.
+        #[default]
         Taylor = 0, "Taylor";
         /// The antisymmetric exchange between fluid pairs: momentum-conserving.
         Pairwise = 1, "pairwise";
-    }
-}
-
-impl Default for ShiftCorrection {
-    fn default() -> Self {
-        Self::Taylor
-    }
-}
-
-impl Default for DragVariant {
-    fn default() -> Self {
-        Self::Layer
-    }
-}
-
-impl Default for MixingVariant {
-    fn default() -> Self {
-        Self::Directional
     }
 }
 

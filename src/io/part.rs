@@ -195,6 +195,17 @@ impl Particles {
         out
     }
 
+    /// Reads a particle file in either form: the binary variant ([`Particles::parse_binary`],
+    /// recognised by its record marker) with its stored time, or the legacy text (time NaN).
+    pub fn read_any(path: &Path) -> Result<(Self, f64)> {
+        let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        if bytes.len() >= 12 && &bytes[4..12] == b"SPHPART1" {
+            return Self::parse_binary(path, &bytes);
+        }
+        let text = crate::error::text_from_bytes(path, bytes)?;
+        Ok((Self::parse(path, &text, None)?, f64::NAN))
+    }
+
     /// Parses the binary variant; returns the state and its time.
     pub fn parse_binary(file: &Path, bytes: &[u8]) -> Result<(Self, f64)> {
         let (endian, recs) = unformatted::read_records(file, bytes)?;

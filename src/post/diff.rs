@@ -119,6 +119,66 @@ impl ToleranceFile {
     }
 }
 
+/// The tolerance file shipped in `compat/`, built into the binary.
+pub const DEFAULT_TOLERANCES: &str = include_str!("../../compat/tolerances.toml");
+
+impl ToleranceFile {
+    /// The shipped tolerance file ([`DEFAULT_TOLERANCES`]).
+    pub fn shipped() -> Result<Self> {
+        Self::parse(
+            Path::new("compat/tolerances.toml (built in)"),
+            DEFAULT_TOLERANCES,
+        )
+    }
+}
+
+/// Loads profile `profile` from `file` (else `compat/tolerances.toml` in the current folder,
+/// else the shipped copy) and applies `NAME=VALUE` overrides (a PART field name, or a key of
+/// [`Tolerances`]).
+pub fn load_tolerances(
+    file: Option<&Path>,
+    profile: &str,
+    overrides: &[String],
+) -> Result<Tolerances> {
+    let local = Path::new("compat/tolerances.toml");
+    let file = file.or(local.exists().then_some(local));
+    let (f, name) = match file {
+        Some(p) => (ToleranceFile::read(p)?, p.to_path_buf()),
+        None => (
+            ToleranceFile::shipped()?,
+            std::path::PathBuf::from("compat/tolerances.toml (built in)"),
+        ),
+    };
+    let mut t = f.profile(&name, profile)?;
+    for o in overrides {
+        let bad = |why: &str| Error::Unsupported {
+            location: Location::new("--tol", 0),
+            message: format!("--tol {o}: {why} (expected NAME=VALUE, e.g. x=1e-5)"),
+        };
+        let (k, v) = o.split_once('=').ok_or_else(|| bad("no '='"))?;
+        let v: f64 = v
+            .trim()
+            .parse()
+            .map_err(|_| bad("the value is not a number"))?;
+        let k = k.trim();
+        match k {
+            "time" => t.time = Some(v),
+            "dt_rel" => t.dt_rel = Some(v),
+            "energy_rel" => t.energy_rel = Some(v),
+            "front_rel" => t.front_rel = Some(v),
+            "kinetic_rel" => t.kinetic_rel = Some(v),
+            "potential_rel" => t.potential_rel = Some(v),
+            "centre" => t.centre = Some(v),
+            "surface" => t.surface = Some(v),
+            "x" | "y" | "z" | "u" | "v" | "w" | "rho" | "p" | "m" => {
+                t.fields.insert(k.to_string(), v);
+            }
+            _ => return Err(bad("unknown tolerance name")),
+        }
+    }
+    Ok(t)
+}
+
 /// Statistics of one field over one kind of particles in one frame.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FieldStats {

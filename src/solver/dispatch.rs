@@ -1,22 +1,19 @@
 //! The one place where a case's options become concrete types (SPHysicsgen's "compile only
 //! the chosen files", done with generics): kernel × kernel correction × viscosity → one
-//! monomorphised force pass behind a [`Physics`] object called once per pass; the integrator
-//! and the stage hooks of the run (docs/ARCHITECTURE.md §2).
+//! monomorphised force pass behind a [`Physics`] object called once per pass
+//! (docs/ARCHITECTURE.md §2).
 
 use super::boundary;
 use super::config::RunConfig;
 use super::correction::{Correction, Kc, Kgc, NoCorrection};
 use super::filter;
 use super::forces::{self, PassConsts};
-use super::hooks::Hooks;
-use super::integrator::{Beeman, Integrator, PredictorCorrector, Symplectic, Verlet};
 use super::kernel::{CubicSpline, Gaussian, Kernel, Quadratic, Wendland};
 use super::neighbours::{Neighbours, Periodic};
 use super::shifting::{self, Shift, Shifting};
-use super::step::Core;
 use super::viscosity::{Artificial, Laminar, LaminarMixingSps, LaminarSps, Viscosity};
 use super::State;
-use crate::io::options::{self, Algorithm, Kernel as KernelKind, KernelCorrection};
+use crate::io::options::{self, Kernel as KernelKind, KernelCorrection};
 use nalgebra::SMatrix;
 use std::marker::PhantomData;
 
@@ -231,29 +228,4 @@ pub fn physics<const D: usize>(cfg: &RunConfig) -> Box<dyn Physics<D>> {
             with_correction::<Wendland, D>(cfg, Wendland::new(h, D), "Wendland", pc)
         }
     }
-}
-
-/// The time integrator of a run, on `core`'s initial state.
-pub fn integrator<const D: usize>(core: &Core<D>) -> Box<dyn Integrator<D>> {
-    match core.cfg.algorithm {
-        Algorithm::PredictorCorrector => Box::new(PredictorCorrector::new(core)),
-        Algorithm::Verlet => Box::new(Verlet::new(core)),
-        Algorithm::Symplectic => Box::new(Symplectic::new(core)),
-        Algorithm::Beeman => Box::new(Beeman::new(core)),
-    }
-}
-
-/// The stage hooks a run's configuration asks for, in calling order: the roughness drag
-/// after each force evaluation, particle shifting after each step.
-pub fn hooks<const D: usize>(cfg: &RunConfig) -> Hooks<D> {
-    let mut hooks = Hooks::new();
-    if let Some(r) = &cfg.rough {
-        if let Some(drag) = r.drag {
-            hooks.push(Box::new(crate::rough::drag::Drag::new(drag, r.block.width)));
-        }
-    }
-    if let Some(sh) = cfg.shifting {
-        hooks.push(Box::new(sh));
-    }
-    hooks
 }

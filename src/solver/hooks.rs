@@ -14,6 +14,7 @@
 //! A case that uses no hook has an empty list: the step runs exactly the code it would run
 //! without hooks. Hooks are called once per stage, never per particle pair.
 
+use super::shifting::{self, Shifting};
 use super::step::Core;
 use crate::error::Result;
 
@@ -90,6 +91,29 @@ impl<const D: usize> Hooks<D> {
         for h in &mut self.list {
             h.after_update(core, at, dt)?;
         }
+        Ok(())
+    }
+}
+
+impl<const D: usize> Hook<D> for Shifting {
+    fn name(&self) -> &'static str {
+        "particle shifting"
+    }
+
+    /// After the whole step: limits, lists, the shifts of a step of length `dt`, then p and c
+    /// of the fluid from the shifted densities.
+    fn after_update(&mut self, core: &mut Core<D>, at: Update, dt: f64) -> Result<()> {
+        if at != Update::Step {
+            return Ok(());
+        }
+        core.check_limits()?;
+        core.refresh_lists();
+        let z = core
+            .phys
+            .shifts(&core.s, core.neighbours(), &core.domain.periodic, self, dt);
+        shifting::apply(&mut core.s, &z);
+        let r = core.fluid();
+        core.eos.apply(&mut core.s, r);
         Ok(())
     }
 }

@@ -27,20 +27,7 @@ pub mod run;
 pub mod shifting;
 pub mod state;
 pub mod step;
+pub mod stepper;
 pub mod viscosity;
 
 pub use state::State;
-
-/// The rough-channel model's pure parts, at their former path (until the generator and the
-/// case grammar import [`crate::rough`] directly).
-#[doc(hidden)]
-pub mod rough {
-    pub use crate::rough::mixing::*;
-    pub use crate::rough::roughness::*;
-}
-
-/// The one-column flume model, at its former path.
-#[doc(hidden)]
-pub mod column {
-    pub use crate::rough::column::*;
-}

@@ -5,11 +5,11 @@
 use super::clock::Clock;
 pub use super::config::Fixes;
 use super::config::RunConfig;
-use super::dispatch;
 use super::output::legacy::LegacyFiles;
 use super::output::vtu::VtuFiles;
 use super::output::{Frame, Observer, Reported, Reporter, RunView, Silent};
-use super::step::{Core, Stepper};
+use super::step::Core;
+use super::stepper::Stepper;
 use crate::error::Result;
 use crate::io::indat::Indat;
 use crate::io::kinds::Kinds;
@@ -142,10 +142,7 @@ fn run_dim<const D: usize>(
             cfg.restart,
             RestartMode::Restart | RestartMode::RestartCheckpointed
         );
-    let core = Core::<D>::new(cfg, &parts)?;
-    let integrator = dispatch::integrator(&core);
-    let hooks = dispatch::hooks::<D>(&core.cfg);
-    let mut stepper = Stepper::new(core, integrator, hooks);
+    let mut stepper = Stepper::new(Core::<D>::new(cfg, &parts)?);
 
     let mut observers: Vec<Box<dyn Observer<D> + '_>> = Vec::new();
     if !opts.no_output {

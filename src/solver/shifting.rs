@@ -29,12 +29,9 @@
 //! on the thread count. The boundary particles enter ∇C and ∇u (a wall is full of particles
 //! at rest), not ∇ρ (a dynamic boundary's density is its own, not the fluid's).
 
-use super::hooks::{Hook, Update};
 use super::kernel::Kernel;
 use super::neighbours::{Neighbours, Periodic};
-use super::step::Core;
 use super::State;
-use crate::error::Result;
 pub use crate::io::options::ShiftCorrection as Correction;
 use nalgebra::{SMatrix, SVector};
 use rayon::prelude::*;
@@ -43,7 +40,7 @@ use rayon::prelude::*;
 pub const ANTI_PAIRING: f64 = 0.2;
 
 /// The shifting of a case: its coefficient and cap. A stage hook after each step
-/// ([`Update::Step`]).
+/// ([`crate::solver::hooks`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Shifting {
     /// A > 0 in δr = −A h |u| dt ∇C (Lind et al. 2012 use 2). A case without shifting has
@@ -221,29 +218,6 @@ pub fn shifts<K: Kernel, const D: usize>(
         }
     }
     z
-}
-
-impl<const D: usize> Hook<D> for Shifting {
-    fn name(&self) -> &'static str {
-        "particle shifting"
-    }
-
-    /// After the whole step: limits, lists, the shifts of a step of length `dt`, then p and c
-    /// of the fluid from the shifted densities.
-    fn after_update(&mut self, core: &mut Core<D>, at: Update, dt: f64) -> Result<()> {
-        if at != Update::Step {
-            return Ok(());
-        }
-        core.check_limits()?;
-        core.refresh_lists();
-        let z = core
-            .phys
-            .shifts(&core.s, core.neighbours(), &core.domain.periodic, self, dt);
-        apply(&mut core.s, &z);
-        let r = core.fluid();
-        core.eos.apply(&mut core.s, r);
-        Ok(())
-    }
 }
 
 /// Applies the shifts: positions, velocities and densities (the caller updates P and c).

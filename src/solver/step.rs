@@ -1,16 +1,15 @@
-//! The time step as a pipeline (docs/ARCHITECTURE.md §3): [`Core`] is what every stage works
-//! on — the particles, the case's physics, the neighbour lists, the container and the
-//! step's running figures — and the stages themselves: a force evaluation
-//! ([`Core::forces`], SPHysics' FORCES: limits, lists, pair pass, then the hooks), the
-//! variable time step ([`Core::vts`]), the EoS update and the DBC cadence. [`Stepper`] is one
-//! step: the integrator's stages with the hooks between them.
+//! The stages of a time step (docs/ARCHITECTURE.md §3): [`Core`] is what every stage works on
+//! — the particles, the case's physics, the neighbour lists, the container and the step's
+//! running figures — with the stages themselves: a force evaluation ([`Core::forces`],
+//! SPHysics' FORCES: limits, lists, pair pass), the variable time step ([`Core::vts`]), the
+//! EoS update and the DBC cadence. The integrators ([`crate::solver::integrator`]) order
+//! them, with the stage hooks ([`crate::solver::hooks`]) between; [`crate::solver::stepper`]
+//! puts a run's together.
 
 use super::boundary;
 use super::config::RunConfig;
 use super::dispatch::Physics;
 use super::eos::EosModel;
-use super::hooks::{Hooks, Update};
-use super::integrator::Integrator;
 use super::limits::Domain;
 use super::neighbours::{self, Neighbours};
 use super::State;
@@ -197,11 +196,10 @@ impl<const D: usize> Core<D> {
         }
     }
 
-    /// A force evaluation (SPHysics' FORCES): the hooks before it, limits, lists, the
-    /// summation walls' densities, the pair pass (KGC pre-pass included), the hooks after
-    /// it.
-    pub fn forces(&mut self, hooks: &mut Hooks<D>) -> Result<()> {
-        hooks.before_forces(self)?;
+    /// A force evaluation (SPHysics' FORCES): limits, lists, the summation walls'
+    /// densities, the pair pass (KGC pre-pass included). The stage hooks around it are the
+    /// integrator's ([`crate::solver::integrator::evaluate`]).
+    pub fn forces(&mut self) -> Result<()> {
         self.check_limits()?;
         self.refresh_lists();
         self.sync_walls();
@@ -210,7 +208,6 @@ impl<const D: usize> Core<D> {
             .forces(&mut self.s, &self.lists.nl, &self.domain.periodic);
         self.facts.interactions += pairs;
         self.facts.evaluations += 1;
-        hooks.after_forces(self);
         if vd > self.facts.visc_dt {
             self.facts.visc_dt = vd;
         }
@@ -360,43 +357,5 @@ impl<const D: usize> Core<D> {
     pub fn vorticity(&self) -> Vec<f64> {
         self.phys
             .vorticity(&self.s, &self.lists.nl, &self.domain.periodic)
-    }
-}
-
-/// One run's time step: the integrator's stages over the [`Core`], with the hooks between
-/// them.
-pub struct Stepper<const D: usize> {
-    /// What the stages work on.
-    pub core: Core<D>,
-    integrator: Box<dyn Integrator<D>>,
-    hooks: Hooks<D>,
-}
-
-impl<const D: usize> Stepper<D> {
-    /// A stepper over `core` with the integrator and hooks [`super::dispatch`] chose.
-    pub fn new(core: Core<D>, integrator: Box<dyn Integrator<D>>, hooks: Hooks<D>) -> Self {
-        Self {
-            core,
-            integrator,
-            hooks,
-        }
-    }
-
-    /// The integrator.
-    pub fn integrator(&self) -> &dyn Integrator<D> {
-        self.integrator.as_ref()
-    }
-
-    /// The hooks' names.
-    pub fn hook_names(&self) -> Vec<&'static str> {
-        self.hooks.names()
-    }
-
-    /// One step of length `dt`: the integrator, then the hooks after the step. Returns the
-    /// time step of the next step.
-    pub fn step(&mut self, dt: f64) -> Result<f64> {
-        let next = self.integrator.step(&mut self.core, &mut self.hooks, dt)?;
-        self.hooks.after_update(&mut self.core, Update::Step, dt)?;
-        Ok(next)
     }
 }

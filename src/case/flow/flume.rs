@@ -36,13 +36,13 @@ impl Parser<'_> {
         let dx = a.real(0);
         positive(self, &a.items[0], Q_FLUME_DX.to_string(), dx)?;
         let cells = (l[0] / dx) * (l[1] / dx + 4.0) * (l[2] / dx + 4.0);
-        if cells > crate::gen::MAX_PARTICLES {
+        if cells > crate::case::MAX_PARTICLES {
             return Err(self.reject(
                 &a.items[0],
                 Q_FLUME_DX,
                 format!(
                     "a spacing giving fewer than {:e} particles",
-                    crate::gen::MAX_PARTICLES
+                    crate::case::MAX_PARTICLES
                 ),
                 format!("{dx} (about {cells:.3e} particles)"),
             ));

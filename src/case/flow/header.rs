@@ -113,7 +113,7 @@ impl Parser<'_> {
         Ok(MixingSpec {
             variant,
             kappa: if kappa == 0.0 {
-                crate::solver::rough::KAPPA
+                crate::rough::mixing::KAPPA
             } else {
                 kappa
             },

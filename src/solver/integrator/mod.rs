@@ -86,7 +86,8 @@ impl<const D: usize> History for Saved<D> {
     }
 }
 
-/// A force evaluation, then the parked particles' history cleared.
+/// A force evaluation with its stage hooks (before it, then after its pair pass), and the
+/// history of the particles parked since the last one cleared.
 pub fn evaluate<const D: usize>(
     core: &mut Core<D>,
     hooks: &mut Hooks<D>,
@@ -96,7 +97,9 @@ pub fn evaluate<const D: usize>(
     for a in core.take_parked() {
         history.forget(a);
     }
-    core.forces(hooks)?;
+    hooks.before_forces(core)?;
+    core.forces()?;
+    hooks.after_forces(core);
     for a in core.take_parked() {
         history.forget(a);
     }

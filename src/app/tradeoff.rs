@@ -20,6 +20,7 @@ use crate::case::parse::ParseOptions;
 use crate::case::{Case, Geometry, Initial};
 use crate::io::indat::Indat;
 use crate::io::kinds::Kinds;
+use crate::io::options::{Algorithm, DensityFilter, Kernel, KernelCorrection};
 use crate::io::part::Particles;
 use crate::io::Dim;
 use crate::post::diff::kinetic;
@@ -27,7 +28,7 @@ use crate::post::frames::{self, FrameKind};
 use crate::post::plot::{write_svg, PlotSpec, Series, Style};
 use crate::post::probe::{interpolate, Gauge};
 use crate::solver::run::{run, Fixes, RunOptions};
-use crate::Result;
+use crate::{Error, Result};
 
 /// One run of a family.
 #[derive(Debug, Clone)]
@@ -134,13 +135,13 @@ pub fn run_variant(
     let g = crate::gen::generate(&case)?;
     let _ = std::fs::remove_dir_all(dir);
     g.write(dir)?;
-    let c0 = crate::cli::cpu_seconds();
+    let c0 = super::cpu::cpu_seconds();
     let s = run(&RunOptions {
         dir: dir.to_path_buf(),
         fixes: v.fixes,
         ..Default::default()
     })?;
-    let cpu_s = crate::cli::cpu_seconds() - c0;
+    let cpu_s = super::cpu::cpu_seconds() - c0;
     let d = Indat::read(&dir.join("INDAT"))?;
     let kinds = Kinds::read_with(dir, &d)?;
     let dim = d.dim();
@@ -253,48 +254,43 @@ pub fn families(base: &Case, dxs: &[f64]) -> Vec<Variant> {
         }
         push("resolution", format!("dx = {dx}"), c, Fixes::default());
     }
-    for (k, name) in [
-        (1, "Gaussian"),
-        (2, "quadratic"),
-        (3, "cubic spline"),
-        (5, "Wendland"),
-    ] {
+    for &(_, k, name) in Kernel::ALL {
         let mut c = base.clone();
         c.kernel = k;
         push("kernel", name.into(), c, Fixes::default());
     }
-    for (a, name) in [
-        (1, "predictor-corrector"),
-        (2, "Verlet"),
-        (3, "symplectic"),
-        (4, "Beeman (--fix beeman)"),
-    ] {
+    for &(a, code, name) in Algorithm::ALL {
         let mut c = base.clone();
-        c.algorithm = a;
-        if a == 2 && c.ndt_verlet_perform <= 0 {
+        c.algorithm = code;
+        if a == Algorithm::Verlet && c.ndt_verlet_perform <= 0 {
             c.ndt_verlet_perform = 40;
         }
+        // SPHysics' Beeman runs only with its fix.
+        let beeman = a == Algorithm::Beeman;
         let fixes = Fixes {
-            beeman: a == 4,
+            beeman,
             ..Default::default()
         };
-        push("integrator", name.into(), c, fixes);
+        let label = if beeman {
+            format!("{name} (--fix beeman)")
+        } else {
+            name.to_string()
+        };
+        push("integrator", label, c, fixes);
     }
-    for (f, n, name) in [
-        (0, 0, "no filter"),
-        (2, 30, "MLS every 30"),
-        (2, 10, "MLS every 10"),
-    ] {
+    let mls = DensityFilter::Mls;
+    for (f, n) in [(DensityFilter::None, 0), (mls, 30), (mls, 10)] {
         let mut c = base.clone();
-        c.density_filter = f;
+        c.density_filter = f.code();
         c.ndt_filter_perform = n;
-        push("filter", name.into(), c, Fixes::default());
+        let label = if n == 0 {
+            "no filter".to_string()
+        } else {
+            format!("{} every {n}", f.name())
+        };
+        push("filter", label, c, Fixes::default());
     }
-    for (k, name) in [
-        (0, "none"),
-        (1, "kernel correction"),
-        (2, "gradient correction"),
-    ] {
+    for &(_, k, name) in KernelCorrection::ALL {
         let mut c = base.clone();
         c.kernel_correction = k;
         push("correction", name.into(), c, Fixes::default());
@@ -512,4 +508,134 @@ mod tests {
         ]);
         assert_eq!(p, vec![(0.5, 0.9), (1.0, 0.5), (3.0, 0.1)]);
     }
+}
+
+/// The 2D test case 1 as shipped in `legacy_inputs/`: the study's default case.
+pub const CASE1_2D: &str = include_str!("../../legacy_inputs/Case1.txt");
+
+/// A speed/accuracy study.
+#[derive(Debug, Clone)]
+pub struct Study {
+    /// The Case file (None: the embedded 2D test case 1).
+    pub case: Option<PathBuf>,
+    /// Its question flow.
+    pub dim: Dim,
+    /// End time of every run (s).
+    pub tmax: f64,
+    /// PART interval (s).
+    pub out: f64,
+    /// Resolutions; the last is the reference.
+    pub dx: Vec<f64>,
+    /// The bed probe (x, y, z).
+    pub probe: [f64; 3],
+    /// Track the front on the fluid that starts at x < this.
+    pub front_from: Option<f64>,
+    /// Only these families (all when empty).
+    pub only: Vec<String>,
+    /// The Markdown report; the plot goes beside it (`.svg`).
+    pub output: PathBuf,
+}
+
+/// Runs the study: every family's runs (a run repeating the base case once), the errors
+/// against the finest resolution, the report written to `output` with its plot; returns the
+/// report.
+pub fn study(o: &Study) -> Result<String> {
+    let work = std::env::temp_dir().join(format!("sphysics_tradeoff_{}", std::process::id()));
+    std::fs::create_dir_all(&work).map_err(|e| Error::io(&work, e))?;
+    let case_path = match &o.case {
+        Some(p) => p.clone(),
+        None => {
+            let p = work.join("Case1.txt");
+            std::fs::write(&p, CASE1_2D).map_err(|e| Error::io(&p, e))?;
+            p
+        }
+    };
+    let Some(&finest) = o.dx.last() else {
+        return Err(Error::Unsupported {
+            location: crate::Location::new("tradeoff", 0),
+            message: "--dx takes at least one spacing".into(),
+        });
+    };
+    let base = read_case(&case_path, o.dim)?;
+    let mut variants = families(&base, &o.dx);
+    variants.retain(|v| o.only.is_empty() || o.only.iter().any(|f| f == v.family));
+    let reference_label = format!("dx = {finest}");
+    // Runs that repeat the base case (every family has one) are run once.
+    let mut done: Vec<(String, Outcome)> = Vec::new();
+    let mut outcomes = Vec::new();
+    let mut reference = None;
+    for v in &variants {
+        let key = format!("{:?}{:?}", v.case, v.fixes);
+        let out = match done.iter().find(|(k, _)| *k == key) {
+            Some((_, found)) => {
+                let mut c = found.clone();
+                c.family = v.family;
+                c.label = format!("{} (= base)", v.label);
+                c
+            }
+            None => {
+                eprintln!("tradeoff: {} / {} ...", v.family, v.label);
+                let dir = scratch(&work, v.family, &v.label);
+                let r = run_variant(v, &dir, o.tmax, o.out, o.probe, o.front_from)?;
+                let _ = std::fs::remove_dir_all(&dir);
+                eprintln!(
+                    "  {:.1} CPU s, {} steps, {} particles",
+                    r.cpu_s, r.steps, r.np
+                );
+                done.push((key, r.clone()));
+                r
+            }
+        };
+        if v.family == "resolution" && v.label == reference_label {
+            reference = Some(out.clone());
+        }
+        outcomes.push(out);
+    }
+    let Some(reference) = reference else {
+        return Err(Error::Unsupported {
+            location: crate::Location::new("tradeoff", 0),
+            message: "the resolution family (the reference) was not run".into(),
+        });
+    };
+    let p_scale = 1000.0 * f64::from(crate::constants::G) * base.h_swl;
+    score(&mut outcomes, &reference, 1000.0, p_scale);
+    let plot = o.output.with_extension("svg");
+    if let Some(dir) = o.output.parent() {
+        if !dir.as_os_str().is_empty() {
+            std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        }
+    }
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|d| d.to_string())
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let command = format!(
+        "sphysics tradeoff{} --dim {} --tmax {} --out {} --dx {} --probe {}{} -o {}",
+        o.case
+            .as_ref()
+            .map_or(String::new(), |c| format!(" --case {}", c.display())),
+        o.dim.n(),
+        o.tmax,
+        o.out,
+        list(&o.dx),
+        list(&o.probe),
+        o.front_from
+            .map_or(String::new(), |x| format!(" --front-from {x}")),
+        o.output.display()
+    );
+    let title = format!(
+        "{} ({}D), to t = {} s on {} threads",
+        case_path
+            .file_name()
+            .map_or(String::new(), |n| n.to_string_lossy().into_owned()),
+        o.dim.n(),
+        o.tmax,
+        rayon::current_num_threads()
+    );
+    let md = report(&title, &command, &outcomes, &reference, &plot)?;
+    std::fs::write(&o.output, &md).map_err(|e| Error::io(&o.output, e))?;
+    let _ = std::fs::remove_dir_all(&work);
+    Ok(md)
 }

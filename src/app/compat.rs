@@ -1,5 +1,5 @@
 //! The side-by-side compatibility suite (`sphysics compat FIXTURES`): our generator and solver
-//! on every case the original Fortran programs ran (`../shared/fixtures`), diffed against the
+//! on every case the original Fortran programs ran (the fixtures folder), diffed against the
 //! Fortran's files, as one table of case × stage × quantity × worst difference × tolerance ×
 //! verdict, written to `compat/RESULTS.md`.
 //!
@@ -16,8 +16,6 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use crate::case::parse::ParseOptions;
-use crate::case::Case;
 use crate::io::Dim;
 use crate::post::diff::{diff_dirs, ToleranceFile, Tolerances};
 use crate::solver::run::{run, Fixes, RunOptions};
@@ -191,14 +189,8 @@ fn not_run(case: &str, stage: Stage, why: String) -> Row {
 
 /// Generates a case file into `dir`.
 fn generate(case_file: &Path, dim: Dim, dir: &Path) -> Result<()> {
-    let opts = ParseOptions {
-        dim,
-        ..Default::default()
-    };
-    let case = Case::read(case_file, &opts)?;
-    let g = crate::gen::generate(&case)?;
     let _ = std::fs::remove_dir_all(dir);
-    g.write(dir)
+    super::generate::generate_quietly(case_file, dim, dir).map(|_| ())
 }
 
 /// The generator files compared with the Fortran's.
@@ -462,4 +454,70 @@ pub fn render(rows: &[Row], header: &str) -> String {
         );
     }
     s
+}
+
+/// Runs the suite over `fixtures` (the short stage too when `full`; only the cases whose name
+/// contains one of `only`, when given) with the tolerance file `tolerances` (default the
+/// shipped one), prints the table and writes it as Markdown to `output`; returns whether every
+/// row passed.
+pub fn report(
+    fixtures: &Path,
+    full: bool,
+    only: &[String],
+    output: &Path,
+    tolerances: Option<&Path>,
+) -> Result<bool> {
+    let tol = match tolerances {
+        Some(p) => ToleranceFile::read(p)?,
+        None => ToleranceFile::shipped()?,
+    };
+    let mut stages = vec![Stage::Gen, Stage::Early, Stage::Mid, Stage::Early35];
+    if full {
+        stages.push(Stage::Short);
+    }
+    let work = std::env::temp_dir().join(format!("sphysics_compat_{}", std::process::id()));
+    let t0 = std::time::Instant::now();
+    let rows = run_suite(
+        &SuiteOptions {
+            fixtures: fixtures.to_path_buf(),
+            stages,
+            only: only.to_vec(),
+            work: work.clone(),
+            tolerances: tol,
+        },
+        |what| eprintln!("compat: {what}"),
+    )?;
+    let _ = std::fs::remove_dir_all(&work);
+    let command = format!(
+        "sphysics compat {}{}{}",
+        fixtures.display(),
+        if full { " --full" } else { "" },
+        only.iter()
+            .map(|o| format!(" --only {o}"))
+            .collect::<String>()
+    );
+    let header = format!(
+        "# Compatibility with the original SPHysics (fixtures)\n\n\
+         Produced by `{command}` in {:.0} s ({} threads). Stages: gen = generator files byte for \
+         byte; early/mid/early35 = step-level runs, `step` profile of `compat/tolerances.toml`; \
+         short = 0.3–1.05 s runs, `short` profile (derived quantities){}. Worst difference = \
+         the largest over the stage's frames (lines differing for generator files).\n",
+        t0.elapsed().as_secs_f64(),
+        rayon::current_num_threads(),
+        if full {
+            ""
+        } else {
+            " — not run here, add --full"
+        }
+    );
+    let md = render(&rows, &header);
+    print!("{md}");
+    if let Some(dir) = output.parent() {
+        if !dir.as_os_str().is_empty() {
+            std::fs::create_dir_all(dir).map_err(|e| crate::Error::io(dir, e))?;
+        }
+    }
+    std::fs::write(output, &md).map_err(|e| crate::Error::io(output, e))?;
+    eprintln!("written: {}", output.display());
+    Ok(!rows.iter().any(|r| r.verdict == Verdict::Fail))
 }

@@ -89,43 +89,9 @@ fn numbered(name: &str, prefix: &str) -> Option<u32> {
     crate::post::frames::numbered(name, prefix).map(|n| n as u32)
 }
 
-/// Decoded name of an INDAT option value.
+/// Decoded name of an INDAT option value ([`crate::io::options::name_of`]).
 pub fn option_name(record: &str, v: i32) -> &'static str {
-    match (record, v) {
-        ("i_kernel", 1) => "Gaussian",
-        ("i_kernel", 2) => "quadratic",
-        ("i_kernel", 3) => "cubic spline",
-        ("i_kernel", 5) => "Wendland (quintic)",
-        ("i_algorithm", 1) => "predictor-corrector",
-        ("i_algorithm", 2) => "Verlet",
-        ("i_algorithm", 3) => "symplectic",
-        ("i_algorithm", 4) => "Beeman",
-        ("i_density_filter", 0) => "none",
-        ("i_density_filter", 1) => "Shepard",
-        ("i_density_filter", 2) => "MLS",
-        ("i_viscos", 1) => "artificial",
-        ("i_viscos", 2) => "laminar",
-        ("i_viscos", 3) => "laminar + SPS",
-        ("i_viscos", 4) => "laminar + mixing-length SPS",
-        ("i_bc", 1) => "repulsive (Monaghan)",
-        ("i_bc", 2) => "dynamic (Dalrymple)",
-        ("lattice", 1) => "SC",
-        ("lattice", 2) => "BCC",
-        ("i_eos", 1) => "Tait",
-        ("i_eos", 2) => "ideal gas",
-        ("i_eos", 3) => "Morris",
-        ("i_kernel_correction", 0) => "none",
-        ("i_kernel_correction", 1) => "kernel correction",
-        ("i_kernel_correction", 2) => "kernel gradient correction",
-        ("i_riemann_solver", 0) => "none",
-        ("i_riemann_solver", 1) => "conservative (Vila)",
-        ("i_riemann_solver", 2) => "non-conservative (Parshikov)",
-        ("i_restart_run", 0) => "new run",
-        ("i_restart_run", 1) => "restart",
-        ("i_restart_run", 2) => "new run with checkpointing",
-        ("i_restart_run", 3) => "restart with checkpointing",
-        _ => "unknown code",
-    }
+    crate::io::options::name_of(record, v)
 }
 
 fn display_path(dir: &Path, name: &str) -> PathBuf {
@@ -548,8 +514,8 @@ pub fn render(s: &Summary) -> String {
                     r.shift_a,
                     r.shift_cap,
                     match r.shift_correction() {
-                        crate::solver::shifting::Correction::Pairwise => "momentum-conserving pair",
-                        crate::solver::shifting::Correction::Taylor => "first-order Taylor",
+                        crate::io::options::ShiftCorrection::Pairwise => "momentum-conserving pair",
+                        crate::io::options::ShiftCorrection::Taylor => "first-order Taylor",
                     }
                 );
             }

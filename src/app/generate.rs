@@ -1,0 +1,69 @@
+//! Generating a case like SPHysicsgen_2D/3D (`sphysics gen`, the legacy `SPHysicsgen_2D` and
+//! `SPHysicsgen_3D`): the Case file (or standard input) to the generator's files, with the
+//! prompt/answer transcript on stdout.
+
+use crate::case::parse::{parse_case, FbType, ParseOptions};
+use crate::case::Case;
+use crate::error::{Error, Result};
+use crate::gen::Generated;
+use crate::io::Dim;
+use std::io::Write as _;
+use std::path::Path;
+
+/// Reads the Case file `case_file` (standard input for `None` or `-`) with the question flow
+/// of `dim`, generates it into `output` and prints the transcript; returns what was written.
+pub fn generate(
+    dim: Dim,
+    case_file: Option<&Path>,
+    output: &Path,
+    fbtype: FbType,
+) -> Result<Generated> {
+    let opts = ParseOptions { dim, fbtype };
+    let case = match case_file {
+        Some(p) if p != Path::new("-") => Case::read(p, &opts)?,
+        _ => {
+            let mut text = String::new();
+            std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
+                .map_err(|e| Error::io("<stdin>", e))?;
+            parse_case(Path::new("<stdin>"), &text, &opts)?
+        }
+    };
+    for w in &case.warnings {
+        eprintln!("{w}");
+    }
+    let g = crate::gen::generate(&case)?;
+    g.write(output)?;
+    // The transcript goes to stdout; a closed pipe (`| head`) is not an error.
+    let mut out = std::io::stdout().lock();
+    for line in crate::case::transcript::render(&case, &g.log) {
+        if writeln!(out, "{line}").is_err() {
+            return Ok(g);
+        }
+    }
+    let _ = writeln!(out, " Generated np = {} particles", g.particles.len());
+    Ok(g)
+}
+
+/// Reads and generates the Case file `case_file` (3D question flow when `dim` is 3D) into the
+/// folder `dir`, without a transcript (benchmarks, studies).
+pub fn generate_quietly(case_file: &Path, dim: Dim, dir: &Path) -> Result<Generated> {
+    let opts = ParseOptions {
+        dim,
+        ..Default::default()
+    };
+    let g = crate::gen::generate(&Case::read(case_file, &opts)?)?;
+    g.write(dir)?;
+    Ok(g)
+}
+
+/// The legacy `SPHysicsgen_2D` / `SPHysicsgen_3D`: the answers from standard input, the files
+/// into the current folder; returns the process exit code.
+pub fn legacy(dim: Dim) -> i32 {
+    match generate(dim, None, Path::new("."), FbType::Auto) {
+        Ok(_) => 0,
+        Err(e) => {
+            eprintln!("error: {e}");
+            1
+        }
+    }
+}

@@ -1,0 +1,72 @@
+//! One run's time step put together (docs/ARCHITECTURE.md §3): the integrator the
+//! configuration names, the stage hooks it asks for, over the run's [`Core`].
+
+use super::hooks::{Hooks, Update};
+use super::integrator::{Beeman, Integrator, PredictorCorrector, Symplectic, Verlet};
+use super::step::Core;
+use crate::error::Result;
+use crate::io::options::Algorithm;
+
+/// The time integrator of a run, on `core`'s initial state.
+pub fn integrator<const D: usize>(core: &Core<D>) -> Box<dyn Integrator<D>> {
+    match core.cfg.algorithm {
+        Algorithm::PredictorCorrector => Box::new(PredictorCorrector::new(core)),
+        Algorithm::Verlet => Box::new(Verlet::new(core)),
+        Algorithm::Symplectic => Box::new(Symplectic::new(core)),
+        Algorithm::Beeman => Box::new(Beeman::new(core)),
+    }
+}
+
+/// The stage hooks a run's configuration asks for, in calling order: the roughness drag
+/// after each force evaluation, particle shifting after each step.
+pub fn hooks<const D: usize>(core: &Core<D>) -> Hooks<D> {
+    let cfg = &core.cfg;
+    let mut hooks = Hooks::new();
+    if let Some(r) = &cfg.rough {
+        if let Some(drag) = r.drag {
+            hooks.push(Box::new(crate::rough::drag::Drag::new(drag, r.block.width)));
+        }
+    }
+    if let Some(sh) = cfg.shifting {
+        hooks.push(Box::new(sh));
+    }
+    hooks
+}
+
+/// One run's time step: the integrator's stages over the [`Core`], with the hooks between
+/// them.
+pub struct Stepper<const D: usize> {
+    /// What the stages work on.
+    pub core: Core<D>,
+    integrator: Box<dyn Integrator<D>>,
+    hooks: Hooks<D>,
+}
+
+impl<const D: usize> Stepper<D> {
+    /// The step of the run on `core`: its integrator and hooks.
+    pub fn new(core: Core<D>) -> Self {
+        Self {
+            integrator: integrator(&core),
+            hooks: hooks(&core),
+            core,
+        }
+    }
+
+    /// The integrator.
+    pub fn integrator(&self) -> &dyn Integrator<D> {
+        self.integrator.as_ref()
+    }
+
+    /// The hooks' names, in calling order.
+    pub fn hook_names(&self) -> Vec<&'static str> {
+        self.hooks.names()
+    }
+
+    /// One step of length `dt`: the integrator, then the hooks after the step. Returns the
+    /// time step of the next step.
+    pub fn step(&mut self, dt: f64) -> Result<f64> {
+        let next = self.integrator.step(&mut self.core, &mut self.hooks, dt)?;
+        self.hooks.after_update(&mut self.core, Update::Step, dt)?;
+        Ok(next)
+    }
+}
