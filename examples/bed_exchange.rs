@@ -9,7 +9,7 @@
 //! SPS force rebuilt from the frame's per-particle stress, −Σ_a Σ_b m_a m_b (τ_a/ρ_a²)_xj
 //! ∂W_ab/∂x_j (≈ Σ_a V_a τ_a,xz w_a), beside the one the solver's pair loop gives
 //! ([`sphysics::rough::frame::boundary_force_split`]). SPHysicsgen gives DBC particles half a
-//! fluid particle's mass (ALGORITHMS.md §24.5), and the flume keeps that convention.
+//! fluid particle's mass (docs/generator.md §5), and the flume keeps that convention.
 use nalgebra::SVector;
 use sphysics::io::indat::Indat;
 use sphysics::io::part::Particles;

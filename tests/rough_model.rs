@@ -124,9 +124,9 @@ fn mixing_length_sps_stress_on_a_log_law_is_rho_l2_shear2() {
 /// fluid's stress and mass (the lattice continued) it receives τ_xz · area, to the lattice
 /// sum's accuracy. The solver gives boundary particles no stress (`finish` writes τ = 0 for
 /// them), so the pairs pass half of that; the generator gives them half the fluid's mass, so
-/// a shipped flume bed receives a quarter of the first layers' stress. That is the
-/// eighteenth session's lattice estimate and frame measurement (compat/flume/REPORT.md, "Why
-/// the DBC bed receives less than the one-column model's datum stress"), held here as a test
+/// a shipped flume bed receives a quarter of the first layers' stress. That is the lattice
+/// estimate and frame measurement of compat/flume/REPORT.md ("Why the DBC bed receives less
+/// than the one-column model's datum stress"), held here as a test
 /// that fails if the boundary's stress or the pair form changes; with full-mass DBC
 /// particles (compat/flume/full_mass_bed.py) the bed receives half.
 #[test]

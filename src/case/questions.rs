@@ -57,19 +57,21 @@
 //!
 //! [`FbType`]: super::parse::FbType
 
+use crate::io::options;
 use crate::io::Dim;
 
 // ---------------------------------------------------------------------------------------------
-// Valid codes (one list per menu; a new code is added here and handled in its block).
+// Valid codes (one list per menu; a new code is added here and handled in its block). The
+// menus that set an INDAT option accept that option's codes ([`crate::io::options`]).
 
 /// `i_restartRun` (not checked by SPHysicsgen: other values only warn).
-pub(super) const RESTARTS: &[i32] = &[0, 1, 2, 3];
+pub(super) const RESTARTS: &[i32] = options::RestartMode::CODES;
 /// `i_kernel`.
-pub(super) const KERNELS: &[i32] = &[1, 2, 3, 5];
+pub(super) const KERNELS: &[i32] = options::Kernel::CODES;
 /// `i_algorithm`.
-pub(super) const ALGORITHMS: &[i32] = &[1, 2, 3, 4];
+pub(super) const ALGORITHMS: &[i32] = options::Algorithm::CODES;
 /// `i_densityFilter`.
-pub(super) const FILTERS: &[i32] = &[0, 1, 2];
+pub(super) const FILTERS: &[i32] = options::DensityFilter::CODES;
 /// `i_densityFilter` in 3D: 10, 11, 12 (the filter 0, 1, 2 with particle shifting after each
 /// step, rough flume only) and 20, 21, 22 (the same with the momentum-conserving velocity
 /// correction) are ours; the case stores the filter with [`Case::shifting`].
@@ -77,17 +79,17 @@ pub(super) const FILTERS: &[i32] = &[0, 1, 2];
 /// [`Case::shifting`]: super::Case::shifting
 pub(super) const FILTERS_3D: &[i32] = &[0, 1, 2, 10, 11, 12, 20, 21, 22];
 /// `i_kernelcorrection`.
-pub(super) const CORRECTIONS: &[i32] = &[0, 1, 2];
+pub(super) const CORRECTIONS: &[i32] = options::KernelCorrection::CODES;
 /// `i_viscos` (4, the mixing-length SPS, is ours).
-pub(super) const VISCOSITIES: &[i32] = &[1, 2, 3, 4];
+pub(super) const VISCOSITIES: &[i32] = options::Viscosity::CODES;
 /// Mixing-length distributions (viscosity 4).
-pub(super) const MIXINGS: &[i32] = &[1, 2, 3, 4];
+pub(super) const MIXINGS: &[i32] = options::MixingVariant::CODES;
 /// Roughness-drag variants (flume).
-pub(super) const DRAGS: &[i32] = &[0, 1, 2, 3];
+pub(super) const DRAGS: &[i32] = options::DragVariant::CODES;
 /// `i_EoS`.
-pub(super) const EOS: &[i32] = &[1, 2, 3];
+pub(super) const EOS: &[i32] = options::Eos::CODES;
 /// `iBC`.
-pub(super) const BCS: &[i32] = &[1, 2];
+pub(super) const BCS: &[i32] = options::Boundary::CODES;
 /// `iBC` in 3D: 3 (dynamic boundaries whose density is the continuity equation's exact
 /// integral, rough flume only) is ours; the case stores it as 2 with
 /// [`Case::wall_density`] = 1. 12 and 13 (ours, rough flume only) are 2 and 3 with every
@@ -102,7 +104,7 @@ pub(super) const GEOMETRIES: &[i32] = &[1, 2, 3];
 /// `i_geometry` in SPHysicsgen_3D (4, the rough flume, is ours).
 pub(super) const GEOMETRIES_3D: &[i32] = &[1, 2, 3, 4];
 /// `lattice`.
-pub(super) const LATTICES: &[i32] = &[1, 2];
+pub(super) const LATTICES: &[i32] = options::Lattice::CODES;
 /// Obstacle shape.
 pub(super) const SHAPES: &[i32] = &[1, 2];
 /// Kind of rectangular obstacle.
@@ -114,7 +116,7 @@ pub(super) const BODY_TYPES: &[i32] = &[1, 2];
 /// Initial condition.
 pub(super) const INITIALS: &[i32] = &[1, 2, 3];
 /// `iRiemannSolver` (not checked by SPHysicsgen: other values only warn).
-pub(super) const RIEMANNS: &[i32] = &[0, 1, 2];
+pub(super) const RIEMANNS: &[i32] = options::RiemannSolver::CODES;
 /// Precision of x, y, z.
 pub(super) const PRECISIONS: &[i32] = &[1, 2];
 

@@ -324,14 +324,7 @@ impl<'o> Parser<'o> {
     }
 }
 
-/// "1, 2, 3 or 5".
-pub(super) fn list_codes(codes: &[i32]) -> String {
-    let s: Vec<String> = codes.iter().map(i32::to_string).collect();
-    match s.split_last() {
-        Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
-        _ => s.join(""),
-    }
-}
+pub(super) use crate::io::options::list_codes;
 
 #[cfg(test)]
 mod tests {

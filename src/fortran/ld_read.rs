@@ -1,6 +1,6 @@
 //! gfortran list-directed input (`read(unit,*)`), one read statement at a time.
 //!
-//! Semantics (FORMATS.md §8.1, checked there with a gfortran test program):
+//! Semantics (docs/case-files.md §1, checked with a gfortran test program):
 //! * each read statement starts at the next record (line); what is left of the line after the
 //!   values it needs is discarded, so trailing comments are fine;
 //! * values are separated by blanks/tabs and/or one comma; two commas make a null value, which

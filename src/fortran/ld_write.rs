@@ -1,7 +1,7 @@
 //! gfortran list-directed output (`write(unit,*)`), reproduced byte for byte.
 //!
 //! Every item is written as one separating blank followed by a fixed-width field, and the
-//! items of one record are concatenated (`../shared/reference/FORMATS.md` §5.1):
+//! items of one record are concatenated (docs/formats.md §1.1):
 //!
 //! | item | modern gfortran (≥ 4.5, the 2D fixtures) | legacy gfortran (the 3D case-5 INDAT) |
 //! |---|---|---|

@@ -1,4 +1,4 @@
-//! `DT`: the time-step log (guide §3.2.2.2, FORMATS.md §5.4). One header line
+//! `DT`: the time-step log (guide §3.2.2.2, docs/formats.md §3.2). One header line
 //! ` time dt1 dt2 dt_new`, then one list-directed row of four REAL(4) values per `poute` call
 //! (each PART, each DETPART and the final EPART): time, dt_1 (force criterion), dt_2
 //! (Courant/viscous), dt_new = CFL·min(dt_1, dt_2).

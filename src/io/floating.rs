@@ -1,5 +1,5 @@
 //! `Floating_Bodies.txt` (written by SPHysicsgen) and `Floating_Bodies.RESTART` (rewritten by
-//! the solver at every output) — the same layout (guide §3.2.1.3, unit 99; FORMATS.md §5.3):
+//! the solver at every output) — the same layout (guide §3.2.1.3, unit 99; docs/formats.md §2.8):
 //! `iopt_FloatingBodies`, `nbfm`, then one block per body.
 //!
 //! 2D block, 10 records: index; mass; I_yy; `Xdim Zdim`; density; specific weight; friction;

@@ -1,4 +1,4 @@
-//! `gate`: the moving gate (guide §3.2.1.3, unit 77; FORMATS.md §5.3). Line 1 `iopt_gate`;
+//! `gate`: the moving gate (guide §3.2.1.3, unit 77; docs/formats.md §2.5). Line 1 `iopt_gate`;
 //! when 1: `ngate_ini`, `ngate_end`, the velocity (`VXgate VZgate` in 2D,
 //! `VXgate VYgate VZgate` in 3D) on one record, `tgate`. SPHysicsgen appends one such block
 //! per further gate; the solver reads only the first, we keep them all.

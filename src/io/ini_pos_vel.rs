@@ -1,5 +1,5 @@
 //! `INI_POS_VEL`: the external geometry SPHysicsgen reads for geometry 3 (2D only): list
-//! directed `np nb nbf`, `dx dz`, `lattice`, then np records `x z u w` (FORMATS.md §8.2).
+//! directed `np nb nbf`, `dx dz`, `lattice`, then np records `x z u w` (docs/case-files.md §2.4).
 
 use crate::error::{Error, Result};
 use crate::fortran::ld_read::LdReader;

@@ -1,5 +1,5 @@
 //! `NORMALS.init`: boundary normals and neighbour pointers for repulsive walls (IBC = 1),
-//! one line per boundary particle (guide §3.2.1.3, unit 21; FORMATS.md §5.3).
+//! one line per boundary particle (guide §3.2.1.3, unit 21; docs/formats.md §2.10).
 //!
 //! 2D, format `2(e16.8,' '),4(i6,' '),2(e16.8,' ')`: xnb, znb, iBP_Pointer_Info(i,1..4)
 //! (index, rank 0, i−1 and i+1 neighbours), BP_xz_Data(i,1..2) (x, z as REAL(4)).

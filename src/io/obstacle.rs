@@ -1,5 +1,5 @@
 //! `obstacle`: written for the MATLAB plots, not read by the solver (guide §3.2.1.3, unit 55;
-//! FORMATS.md §5.3). The first `iopt_obst` answer, then for each *rectangular* obstacle a block
+//! docs/formats.md §2.9). The first `iopt_obst` answer, then for each *rectangular* obstacle a block
 //! `1, XXmin, XXmax, YYmin, YYmax, ZZinf, ZZmax, slope` (one value per record; XXmin, XXmax and
 //! ZZmax are REAL(8) in SPHysicsgen, the rest REAL(4) — each value's precision is taken from
 //! its text, so any layout round-trips). Trapezoids write nothing.

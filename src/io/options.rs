@@ -28,6 +28,9 @@ macro_rules! option_codes {
             pub const ALL: &'static [($name, i32, &'static str)] =
                 &[$( ($name::$variant, $code, $label), )+];
 
+            /// The accepted codes, in order.
+            pub const CODES: &'static [i32] = &[$( $code, )+];
+
             /// The name of the record (the [`crate::io::indat::Indat`] field, or the
             /// rough-channel block's record) that stores this option.
             pub const FIELD: &'static str = $field;
@@ -54,14 +57,9 @@ macro_rules! option_codes {
                 }
             }
 
-            /// The accepted codes, in order.
-            pub fn codes() -> Vec<i32> {
-                Self::ALL.iter().map(|&(_, c, _)| c).collect()
-            }
-
             /// The accepted codes as an error message lists them: "1, 2, 3 or 5".
             pub fn expected() -> String {
-                list_codes(&Self::codes())
+                list_codes(Self::CODES)
             }
         }
     };

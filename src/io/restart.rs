@@ -1,5 +1,5 @@
 //! `RESTART`: one record `(i8,e16.8,i8,e16.8)` = itime, time, ngrab, dt, rewritten after
-//! every PART and read back with the same format on restart (FORMATS.md §5.2, §7).
+//! every PART and read back with the same format on restart (docs/formats.md §1.2, §5).
 
 use crate::error::{Error, Location, Result};
 use crate::fortran::fixed;

@@ -1,4 +1,4 @@
-//! `wavemaker`: the paddle (guide §3.2.1.3, unit 66; FORMATS.md §5.3). Line 1
+//! `wavemaker`: the paddle (guide §3.2.1.3, unit 66; docs/formats.md §2.6). Line 1
 //! `iopt_wavemaker`; when 1: `i_paddleType`, `nwavemaker_ini`, `nwavemaker_end`,
 //! `X_PaddleCentre`, `X_PaddleStart`, `paddle_SWL`, `flap_length`, `stroke`, `twavemaker`,
 //! `paddle_fileName` (CHARACTER(40)), `Nfreq`, then per frequency `A_wavemaker`, `Period`,

@@ -287,7 +287,7 @@ mod tests {
 
     #[test]
     fn steady_profile_balances_and_reproduces_the_spec_1d_check() {
-        // §8: at C_d = 0.45 the column gives Ū ≈ 0.31 / 0.37 / 0.43 / 0.46 m/s, and the C_d
+        // docs/rough-channel.md §8: at C_d = 0.45 the column gives Ū ≈ 0.31 / 0.37 / 0.43 / 0.46 m/s, and the C_d
         // that gives Table 1's Ū (0.28 / 0.35 / 0.36 / 0.43) is 0.74 / 0.63 / 1.80 / 0.77. The
         // spec does not give its discretisation; ours lands within 0.01 m/s and 12 %.
         for (n, want, measured, cd) in [

@@ -1,4 +1,4 @@
-//! Kernel corrections (ALGORITHMS.md §10). SPHysics: `i_kernelcorrection`.
+//! Kernel corrections (docs/solver/kernel-correction.md). SPHysics: `i_kernelcorrection`.
 //! The force pass is generic over them; "none" is an empty type.
 
 use nalgebra::{SMatrix, SVector};

@@ -1,4 +1,4 @@
-//! Smoothing kernels with SPHysics' constants (ALGORITHMS.md §6, §26): support 2h, gradient
+//! Smoothing kernels with SPHysics' constants (docs/solver/kernels.md §1): support 2h, gradient
 //! as `F(r)·r_ab` with `F = (dW/dr)/r`, and the tensile-correction reference value W(Δp) for the
 //! kernels that use it (Gaussian, cubic spline).
 //!

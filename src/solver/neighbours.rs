@@ -1,4 +1,4 @@
-//! Cell-linked neighbour search (cells of side 2h; ALGORITHMS.md §4): a gather list per
+//! Cell-linked neighbour search (cells of side 2h; docs/solver/neighbours.md): a gather list per
 //! particle, built in parallel and in a fixed order (cells, then index), so results do not
 //! depend on the thread count. The grid follows the particles (it grows when the fluid rises
 //! above the initial domain, SPHysics' Z+ extension) and wraps in periodic directions.

@@ -118,7 +118,7 @@ impl<const D: usize> Viscosity<D> for LaminarSps {
 }
 
 /// Laminar + SPS with the direction-dependent mixing lengths of Gabreil et al. (2022)
-/// (ROUGH_CHANNEL_MODEL.md §3): each stress component (i, j) takes the eddy viscosity
+/// (docs/rough-channel.md §3): each stress component (i, j) takes the eddy viscosity
 /// ½(l_i² + l_j²)|S| instead of (C_s Δ)²|S|, the lengths set by the distances to the bed, the
 /// side walls and the free surface ([`crate::rough::mixing::MixingLength`]). No SPHysics
 /// equivalent (a new `i_viscos`).
@@ -170,7 +170,7 @@ impl<const D: usize> Viscosity<D> for LaminarMixingSps {
     }
 }
 
-/// The mixing-length SPS stress τ/ρ (ROUGH_CHANNEL_MODEL.md §3.3 steps 2–5): two-strain
+/// The mixing-length SPS stress τ/ρ (docs/rough-channel.md §3.3 steps 2–5): two-strain
 /// e_ij = ∂u_i/∂x_j + ∂u_j/∂x_i (e_ii = ∂u_i/∂x_i), |S|² = 2Σe_ii² + Σ_{i<j} e_ij²,
 /// ν_ij = ½(l_i² + l_j²)|S|, τ_ij/ρ = ν_ij e_ij off the diagonal and
 /// τ_ii/ρ = 2ν_ii e_ii − (2/3)ν̄ ∇·u − `blin`·|S|² on it, ν̄ the mean of the ν_ii.
@@ -204,7 +204,7 @@ pub fn mixing_stress<const D: usize>(
     t
 }
 
-/// The SPS stress τ/ρ from the velocity gradient (ALGORITHMS.md §8.3; 3D: guide §1.3.3).
+/// The SPS stress τ/ρ from the velocity gradient (docs/solver/viscosity.md §3; 3D: guide §1.3.3).
 /// `smag` = (0.12 Δl)², `blin` = (2/3)·0.0066·Δl².
 pub fn sps_stress<const D: usize>(
     grad: &SMatrix<f64, D, D>,

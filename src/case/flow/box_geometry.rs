@@ -90,7 +90,7 @@ impl Parser<'_> {
                         location: a.loc,
                         message: format!(
                             "{text}: 1 in 3D: the questions of the 3D wall blocks are not \
-                             documented (FORMATS.md N11), so this branch is unverified; answer 0"
+                             documented (docs/case-files.md §4.4), so this branch is unverified; answer 0"
                         ),
                     });
                 }

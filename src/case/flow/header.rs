@@ -166,7 +166,7 @@ impl Parser<'_> {
                 location: g.loc,
                 message: format!(
                     "{Q_GEOMETRY}: 3 (external geometry from INI_POS_VEL) in 3D: the guide says \
-                     it only works in 2D and the 3D behaviour is unverified (FORMATS.md N20)"
+                     it only works in 2D and the 3D behaviour is unverified (docs/case-files.md §4.4)"
                 ),
             });
         }

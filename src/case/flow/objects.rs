@@ -273,7 +273,7 @@ impl Parser<'_> {
                     location: t.loc,
                     message: format!(
                         "{Q_BODY_TYPE}: {} in 3D: only square bodies (type 1) are verified in \
-                         3D (FORMATS.md N1)",
+                         3D (docs/case-files.md §4.2)",
                         t.value
                     ),
                 });

@@ -77,6 +77,8 @@ pub struct StatsOptions {
 /// The numbers of `compat/flume/REPORT.md` for one run.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
 pub struct Summary {
+    /// The run's options by name ([`configuration`]).
+    pub configuration: String,
     /// Window (s).
     pub window: [f64; 2],
     /// Frames averaged.
@@ -222,6 +224,34 @@ pub(super) fn tau_line(r: &RoughChannel, rho0: f64, z: f64) -> f64 {
 
 fn stats_error(dir: &Path, what: &str, expected: &str, found: String) -> Error {
     Error::parse(Location::new(dir.join("INDAT"), 0), what, expected, found)
+}
+
+/// The options of a flume run by name, from the option list ([`crate::io::options`]):
+/// kernel, viscosity (with its mixing-length distribution), the roughness drag's variant and
+/// sampling, the boundary particles' density.
+pub fn configuration(d: &Indat, r: &RoughChannel) -> String {
+    use crate::io::options::name_of;
+    let mixing = if r.mixing > 0 {
+        format!(" ({})", name_of("mixing", r.mixing))
+    } else {
+        String::new()
+    };
+    let drag = if r.c_d > 0.0 && r.diameter > 0.0 {
+        format!(
+            "C_d {}, {} drag, sampled {}",
+            r.c_d,
+            name_of("drag", r.drag),
+            name_of("sampling", r.sampling)
+        )
+    } else {
+        "smooth bed".to_string()
+    };
+    format!(
+        "{} kernel; {} viscosity{mixing}; {drag}; wall density by {}",
+        name_of("i_kernel", d.i_kernel),
+        name_of("i_viscos", d.i_viscos),
+        name_of("wall_density", r.wall_density)
+    )
 }
 
 /// Computes the statistics of the run in `o.dir`.
@@ -517,6 +547,7 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
     let spacing = cells.spacing().map(|s| s * by / depth);
     let k = if rough.k > 0.0 { rough.k } else { 1.0 };
     let summary = Summary {
+        configuration: configuration(&d, &rough),
         window: [o.from, o.to],
         frames: chosen.len(),
         bin,
@@ -575,4 +606,47 @@ pub fn compute(o: &StatsOptions) -> Result<FlumeStats> {
         bulk,
         summary,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_configuration_names_the_options_from_the_option_list() {
+        let d = Indat {
+            i_kernel: 5,
+            i_viscos: 4,
+            ..Default::default()
+        };
+        let r = RoughChannel {
+            mixing: 1,
+            c_d: 0.45,
+            diameter: 0.025,
+            drag: 0,
+            sampling: 1,
+            wall_density: 1,
+            ..Default::default()
+        };
+        assert_eq!(
+            configuration(&d, &r),
+            "Wendland (quintic) kernel; laminar + mixing-length SPS viscosity (directional); \
+             C_d 0.45, layer drag, sampled layer average; wall density by summation over the \
+             fluid neighbours"
+        );
+        let smooth = RoughChannel {
+            wall_density: 0,
+            ..Default::default()
+        };
+        let d3 = Indat {
+            i_kernel: 3,
+            i_viscos: 3,
+            ..Default::default()
+        };
+        assert_eq!(
+            configuration(&d3, &smooth),
+            "cubic spline kernel; laminar + SPS viscosity; smooth bed; wall density by \
+             continuity (SPHysics)"
+        );
+    }
 }

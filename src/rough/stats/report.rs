@@ -159,6 +159,7 @@ impl FlumeStats {
         let opt = |x: Option<f64>| x.map_or("—".to_string(), |v| format!("{:.1} %", 100.0 * v));
         let mut t = String::from("| quantity | value |\n|---|---|\n");
         let mut row = |k: &str, v: String| t.push_str(&format!("| {k} | {v} |\n"));
+        row("configuration", s.configuration.clone());
         row(
             "window (s), frames",
             format!("{}–{}, {}", s.window[0], s.window[1], s.frames),
