@@ -113,7 +113,7 @@ pub struct RoughConfig {
 pub struct RunConfig {
     /// The INDAT file, where errors about the configuration are located.
     pub file: PathBuf,
-    /// The records as read (written back into nothing; kept for `info`-like reports).
+    /// The records as read (the particle kinds of the ParaView output come from them).
     pub indat: Indat,
     /// 2D or 3D.
     pub dim: Dim,
