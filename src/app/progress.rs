@@ -176,9 +176,10 @@ impl Reporter for Lines {
     }
 }
 
-/// The Fortran solver's stdout: a banner with the run's parameters, then for each PART file
-/// its name, the step and the time and dt, as `SPHYSICS_2D` prints them (list-directed
-/// output), and `End` with the run time.
+/// The Fortran solver's stdout: a banner with the run's parameters, then for each PART and
+/// DETPART file its name, the step and the time and dt, as `SPHYSICS_2D` prints them
+/// (list-directed output; for EPART the step and time only), and `End` with the run time
+/// (docs/formats.md §4.6).
 pub struct Legacy {
     start: Instant,
     out: std::io::Stdout,
@@ -289,13 +290,12 @@ impl Reporter for Legacy {
                 }
             }
             Event::Wrote(name) => {
-                if name != "EPART" && !name.starts_with("DETPART") {
+                // SPHYSICS_2D prints the name of every PART and DETPART file, not EPART's.
+                if name != "EPART" {
                     self.say(&ld_write::string(name, 40));
                 }
-                if !name.starts_with("DETPART") {
-                    for line in poute_lines(cfg.dim, p.itime, p.time, p.dt) {
-                        self.say(&line);
-                    }
+                for line in poute_lines(cfg.dim, p.itime, p.time, p.dt) {
+                    self.say(&line);
                 }
             }
             Event::Stepped => {}
