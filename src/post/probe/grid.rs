@@ -5,6 +5,7 @@ use std::collections::HashMap;
 
 use super::Gauge;
 use crate::io::kinds::{Kind, Kinds};
+use crate::io::options::Kernel as KernelCode;
 use crate::io::part::Particles;
 use crate::io::Dim;
 use crate::solver::kernel::Kernel;
@@ -181,10 +182,11 @@ impl<'a, K: Kernel> FluidIndex<'a, K> {
 }
 
 /// True for the INDAT kernel codes [`interpolate`] and
-/// [`surface_elevation`](super::surface_elevation) know: 1 Gaussian, 2 quadratic, 3 cubic
-/// spline, 5 Wendland.
+/// [`surface_elevation`](super::surface_elevation) know, the codes of the option list
+/// [`Kernel`](crate::io::options::Kernel): 1 Gaussian, 2 quadratic, 3 cubic spline,
+/// 5 Wendland.
 pub fn kernel_known(kernel_id: i32) -> bool {
-    matches!(kernel_id, 1 | 2 | 3 | 5)
+    KernelCode::from_code(kernel_id).is_some()
 }
 
 /// The fluid state at each gauge of `at` in frame `p` (see [`post::probe`](super)), with

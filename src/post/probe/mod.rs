@@ -44,36 +44,38 @@
 //! the run-level [`ProbeTable`] with its CSV and plots in `table`. Everything public is
 //! re-exported here.
 
-/// Runs `$body` with `$k` bound to the kernel for INDAT code `$id` (None for another code).
+/// Runs `$body` with `$k` bound to the kernel of INDAT code `$id`, decoded with the option
+/// list [`Kernel::from_code`](crate::io::options::Kernel::from_code); `None` for a code that
+/// is not a kernel.
 macro_rules! with_kernel {
     ($id:expr, $h:expr, $dim:expr, |$k:ident| $body:expr) => {
-        match $id {
-            1 => {
+        match $crate::io::options::Kernel::from_code($id) {
+            Some($crate::io::options::Kernel::Gaussian) => {
                 let $k = <$crate::solver::kernel::Gaussian as $crate::solver::kernel::Kernel>::new(
                     $h, $dim,
                 );
                 Some($body)
             }
-            2 => {
+            Some($crate::io::options::Kernel::Quadratic) => {
                 let $k = <$crate::solver::kernel::Quadratic as $crate::solver::kernel::Kernel>::new(
                     $h, $dim,
                 );
                 Some($body)
             }
-            3 => {
+            Some($crate::io::options::Kernel::CubicSpline) => {
                 let $k =
                     <$crate::solver::kernel::CubicSpline as $crate::solver::kernel::Kernel>::new(
                         $h, $dim,
                     );
                 Some($body)
             }
-            5 => {
+            Some($crate::io::options::Kernel::Wendland) => {
                 let $k = <$crate::solver::kernel::Wendland as $crate::solver::kernel::Kernel>::new(
                     $h, $dim,
                 );
                 Some($body)
             }
-            _ => None,
+            None => None,
         }
     };
 }

@@ -9,6 +9,7 @@ use super::{kernel_known, FluidIndex, Gauge, Sample};
 use crate::error::Location;
 use crate::io::indat::Indat;
 use crate::io::kinds::Kinds;
+use crate::io::options::Kernel as KernelCode;
 use crate::io::part::Particles;
 use crate::io::Dim;
 use crate::post::frames::{self, FrameFile};
@@ -85,7 +86,7 @@ pub fn probe_run(dir: &Path, gauges: &[Gauge], elevation_at: &[(f64, f64)]) -> R
         return Err(Error::parse(
             Location::new(&indat_path, 1),
             "INDAT record 1 (i_kernel)",
-            "a kernel code 1, 2, 3 or 5",
+            format!("a kernel code {}", KernelCode::expected()),
             indat.i_kernel.to_string(),
         ));
     }
