@@ -4,9 +4,9 @@
 
 use sphysics::io::Dim;
 
-/// One `e16.8` field as gfortran writes it (docs/formats.md §1.2): `  0.dddddddd E±ee` (two blanks,
-/// or a blank and `-`; mantissa in [0.1, 1) with 8 digits; zero is `0.00000000E+00`), or, for a
-/// 3-digit exponent, `0.dddddddd±eee` with the `E` dropped. Returns the value.
+/// One `e16.8` field as gfortran writes it (docs/formats.md §1.2): `  0.dddddddd E±ee` (two
+/// blanks, or a blank and `-`; mantissa in [0.1, 1) with 8 digits; zero is `0.00000000E+00`),
+/// or, for a 3-digit exponent, `0.dddddddd±eee` with the `E` dropped. Returns the value.
 pub fn e16_8(f: &str) -> Result<f64, String> {
     let b = f.as_bytes();
     if b.len() != 16 {
@@ -394,8 +394,8 @@ pub fn indat_records(text: &str, dim: Dim) -> Result<IndatRecs, String> {
 }
 
 /// matlabin as the MATLAB scripts `load` it: a 7×1 column np, vlx, vly, vlz, out, nb, nbf
-/// (docs/formats.md §2.4), integers where counts are, laid out list-directed one item per line like
-/// INDAT. Checked against the INDAT the same generator run wrote.
+/// (docs/formats.md §2.4), integers where counts are, laid out list-directed one item per line
+/// like INDAT. Checked against the INDAT the same generator run wrote.
 pub fn check_matlabin(text: &str, ind: &IndatRecs, dim: Dim) -> Result<(), String> {
     let m = matlab_load(text).map_err(|e| format!("matlabin: {e}"))?;
     if m.len() != 7 || m[0].len() != 1 {
