@@ -4,8 +4,11 @@
 //! free-surface flows), extended with the rough-bed turbulence model of Gabreil et al. (2022).
 //!
 //! This crate reads and writes every legacy SPHysics file byte for byte ([`io`], on top of the
-//! gfortran I/O emulation in [`fortran`]), reports every bad input as a located [`Error`], and
-//! summarises case folders ([`info`]).
+//! gfortran I/O emulation in [`fortran`]), generates cases as SPHysicsgen does ([`case`],
+//! [`gen`]), runs them as SPHYSICS_2D/3D does ([`solver`]), post-processes runs ([`post`]),
+//! carries the rough-channel model ([`rough`]) and reports every bad input as a located
+//! [`Error`]; [`app`] is what the command line's commands do. The layers are drawn in
+//! `docs/ARCHITECTURE.md`.
 //!
 //! ```
 //! use sphysics::fortran::{fixed, ld_write};

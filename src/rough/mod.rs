@@ -6,7 +6,7 @@
 //!
 //! * the model, as pure functions below the solver: [`mixing`] (the direction-dependent
 //!   mixing lengths the solver's mixing-length SPS viscosity uses), [`roughness`] (the sphere
-//!   caps' frontal-area density and drag), [`column`] (the model reduced to one column: its
+//!   caps' frontal-area density and drag), [`column`](mod@column) (the model reduced to one column: its
 //!   steady profile and bulk velocity, which the generator's developed start also uses);
 //! * its parts of a run, attached to the solver's hooks and observers: [`drag`] (the drag
 //!   body force after each force evaluation), [`balance`] (the FLUME_FORCES force balance);

@@ -4,38 +4,38 @@
 use nalgebra::{SMatrix, SVector};
 
 /// Particle state, one Vec per attribute, boundary particles first (`0..nb`), then fluid.
-/// SPHysics' names in brackets.
+/// SPHysics' names after each field.
 #[derive(Debug, Clone)]
 pub struct State<const D: usize> {
-    /// Number of boundary particles [`nb`].
+    /// Number of boundary particles (SPHysics: `nb`).
     pub nb: usize,
-    /// Number of fixed boundary particles [`nbf`].
+    /// Number of fixed boundary particles (SPHysics: `nbf`).
     pub nbf: usize,
-    /// Positions [`xp`, (`yp`,) `zp`]; the last component is vertical.
+    /// Positions (SPHysics: `xp`, (`yp`,) `zp`); the last component is vertical.
     pub x: Vec<SVector<f64, D>>,
-    /// Velocities [`up`, (`vp`,) `wp`].
+    /// Velocities (SPHysics: `up`, (`vp`,) `wp`).
     pub v: Vec<SVector<f64, D>>,
-    /// Density [`rhop`].
+    /// Density (SPHysics: `rhop`).
     pub rho: Vec<f64>,
-    /// Pressure [`p`].
+    /// Pressure (SPHysics: `p`).
     pub p: Vec<f64>,
-    /// Sound speed [`cs`].
+    /// Sound speed (SPHysics: `cs`).
     pub c: Vec<f64>,
-    /// Mass [`pm`].
+    /// Mass (SPHysics: `pm`).
     pub m: Vec<f64>,
-    /// Volume m/ρ [`pVol`].
+    /// Volume m/ρ (SPHysics: `pVol`).
     pub vol: Vec<f64>,
-    /// Thermal energy [`TEp`].
+    /// Thermal energy (SPHysics: `TEp`).
     pub te: Vec<f64>,
-    /// 1 active, 0 parked after leaving the domain [`iflag`].
+    /// 1 active, 0 parked after leaving the domain (SPHysics: `iflag`).
     pub iflag: Vec<u8>,
-    /// Acceleration without gravity (pair sum) [`ax`, `az`], then with gravity [`udot`].
+    /// Acceleration without gravity (pair sum) (SPHysics: `ax`, `az`), then with gravity (SPHysics: `udot`).
     pub acc: Vec<SVector<f64, D>>,
-    /// Density rate [`rdot`].
+    /// Density rate (SPHysics: `rdot`).
     pub rdot: Vec<f64>,
-    /// Thermal-energy rate [`TEdot`].
+    /// Thermal-energy rate (SPHysics: `TEdot`).
     pub tedot: Vec<f64>,
-    /// XSPH correction ε Σ … [`xcor`, `zcor`].
+    /// XSPH correction ε Σ … (SPHysics: `xcor`, `zcor`).
     pub xcor: Vec<SVector<f64, D>>,
     /// SPS stress τ/ρ² of the last force evaluation (zeros unless SPS): the momentum term's
     /// form, [`crate::solver::viscosity::Viscosity::stress`] over ρ.
@@ -43,7 +43,7 @@ pub struct State<const D: usize> {
 }
 
 impl<const D: usize> State<D> {
-    /// Number of particles [`np`].
+    /// Number of particles (SPHysics: `np`).
     pub fn len(&self) -> usize {
         self.x.len()
     }

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The numpy side of tests/legacy_readers.rs: reads SPHysics files the way a PySPH-style
+"""The numpy side of tests/legacy_readers_*.rs: reads SPHysics files the way a PySPH-style
 SPHysics reader does and compares with what the Rust side's strict readers found.
 
 Usage: python3 tests/python/legacy_readers.py SPEC.json

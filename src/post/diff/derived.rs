@@ -6,8 +6,9 @@ use std::collections::BTreeMap;
 
 use crate::io::part::Particles;
 
-/// Gravity used for the potential energy of the derived quantities (SPHysics' 9.81).
-const GRAVITY: f64 = 9.81;
+/// Gravity used for the potential energy of the derived quantities: SPHysics' REAL(4) g, as
+/// the solver's ENERGY rows use it ([`crate::constants::G`]).
+const GRAVITY: f64 = crate::constants::G as f64;
 
 /// The fluid front: the 99.5th percentile of fluid x (0 without fluid).
 pub fn front(p: &Particles, fluid: std::ops::Range<usize>) -> f64 {

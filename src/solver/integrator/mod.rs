@@ -3,7 +3,7 @@
 //! its own time-step estimates); the step's stages — force evaluations, the time-step
 //! estimate, the EoS, the DBC cadence — are [`Core`]'s, and the hooks run where SPHysics
 //! calls its moving objects ([`Update`]). Chosen once per run by
-//! [`crate::solver::dispatch::integrator`], called once per step. SPHysics: `i_algorithm`.
+//! [`crate::solver::stepper::integrator`], called once per step. SPHysics: `i_algorithm`.
 
 mod beeman;
 mod predictor_corrector;
