@@ -100,6 +100,14 @@ pub enum Error {
         /// Why it is refused.
         message: String,
     },
+    /// A run that went wrong and was stopped: a failed health check or too many particles
+    /// lost at once (docs/solver/health.md).
+    Unstable {
+        /// The run folder.
+        location: Location,
+        /// Time, step, particle, field, value and the likely cause.
+        message: String,
+    },
 }
 
 /// The library's result type.
@@ -134,9 +142,9 @@ impl Error {
         match self {
             Error::Parse(p) => Some(&p.location),
             Error::Io { .. } => None,
-            Error::Inconsistent { location, .. } | Error::Unsupported { location, .. } => {
-                Some(location)
-            }
+            Error::Inconsistent { location, .. }
+            | Error::Unsupported { location, .. }
+            | Error::Unstable { location, .. } => Some(location),
         }
     }
 }
@@ -149,6 +157,9 @@ impl fmt::Display for Error {
             Error::Inconsistent { location, message } => write!(f, "{location}: {message}"),
             Error::Unsupported { location, message } => {
                 write!(f, "{location}: not supported: {message}")
+            }
+            Error::Unstable { location, message } => {
+                write!(f, "{location}: run stopped: {message}")
             }
         }
     }
@@ -163,39 +174,97 @@ impl std::error::Error for Error {
     }
 }
 
-/// Reads a whole file as text, rejecting binary content with a located error.
-///
-/// Fortran formatted files are ASCII; a NUL byte or invalid UTF-8 means the file is not one.
+/// Reads a whole file as text as gfortran reads a formatted file ([`text_from_bytes`]),
+/// rejecting binary content with a located error.
 pub fn read_text(path: &Path) -> Result<String> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     text_from_bytes(path, bytes)
 }
 
-/// Converts file bytes to text, with a located error on binary content.
-pub fn text_from_bytes(path: &Path, bytes: Vec<u8>) -> Result<String> {
-    let bad = bytes.iter().position(|&b| {
-        b == 0 || b >= 0x80 || (b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c))
-    });
-    let check = match bad {
-        Some(pos) => Err(pos),
-        None => String::from_utf8(bytes.clone()).map_err(|e| e.utf8_error().valid_up_to()),
+/// The UTF-8 byte-order mark some editors put at the start of a file.
+const BOM: &[u8] = b"\xef\xbb\xbf";
+
+/// Position of the first NUL or control byte other than tab, LF, CR and form feed.
+fn first_control(bytes: &[u8]) -> Option<usize> {
+    bytes
+        .iter()
+        .position(|&b| b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c))
+}
+
+/// Converts file bytes to text as gfortran's formatted reads see them: a leading UTF-8
+/// byte-order mark is dropped; a lone CR (old Mac line ends) ends a line as LF does; the
+/// bytes are UTF-8 or, where they are not, one character per byte (Latin-1), so an accented
+/// comment after the values reads as it does in the Fortran. NUL and other control bytes
+/// (tab, LF, CR and form feed apart) mean a binary file: a located error (line and column
+/// counted in bytes).
+pub fn text_from_bytes(path: &Path, mut bytes: Vec<u8>) -> Result<String> {
+    if bytes.starts_with(BOM) {
+        bytes.drain(..BOM.len());
+    }
+    if let Some(pos) = first_control(&bytes) {
+        let line = bytes[..pos].iter().filter(|&&b| b == b'\n').count() + 1;
+        let line_start = bytes[..pos]
+            .iter()
+            .rposition(|&b| b == b'\n')
+            .map_or(0, |p| p + 1);
+        let found = match bytes[pos] {
+            0 => "byte 0x00 (NUL)".to_string(),
+            b => format!("control byte 0x{b:02x}"),
+        };
+        return Err(Error::parse(
+            Location::new(path, line).with_column(pos - line_start + 1),
+            "file content",
+            "text (a Fortran formatted file)",
+            found,
+        ));
+    }
+    let text = match String::from_utf8(bytes) {
+        Ok(s) => s,
+        Err(e) => e.into_bytes().iter().map(|&b| char::from(b)).collect(),
     };
-    match check {
-        Ok(s) => Ok(s),
-        Err(pos) => {
-            let line = bytes[..pos].iter().filter(|&&b| b == b'\n').count() + 1;
-            let col = pos
-                - bytes[..pos]
-                    .iter()
-                    .rposition(|&b| b == b'\n')
-                    .map_or(0, |p| p + 1)
-                + 1;
-            Err(Error::parse(
-                Location::new(path, line).with_column(col),
-                "file content",
-                "ASCII text (a Fortran formatted file)",
-                format!("byte 0x{:02x}", bytes[pos]),
-            ))
+    Ok(lone_cr_to_lf(text))
+}
+
+/// Replaces every CR that is not followed by LF with LF.
+fn lone_cr_to_lf(text: String) -> String {
+    if !text.contains('\r') {
+        return text;
+    }
+    let mut out = String::with_capacity(text.len());
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c == '\r' && chars.peek() != Some(&'\n') {
+            out.push('\n');
+        } else {
+            out.push(c);
         }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn text_is_read_as_gfortran_reads_it() {
+        let p = Path::new("F");
+        // A byte-order mark is dropped, lone CRs end lines, Latin-1 bytes are characters.
+        let t = text_from_bytes(p, b"\xef\xbb\xbf1 caf\xe9\r2\r\n3".to_vec()).unwrap();
+        assert_eq!(t, "1 caf\u{e9}\n2\r\n3");
+        // UTF-8 stays UTF-8.
+        assert_eq!(text_from_bytes(p, "é".as_bytes().to_vec()).unwrap(), "é");
+        // NUL and control bytes are a binary file, located.
+        let e = text_from_bytes(p, b"1 2\n3\x00".to_vec())
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            e,
+            "F:2:2: file content: expected text (a Fortran formatted file), found byte 0x00 (NUL)"
+        );
+        let e = text_from_bytes(p, b"\x07".to_vec())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("control byte 0x07"), "{e}");
     }
 }

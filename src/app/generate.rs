@@ -22,10 +22,12 @@ pub fn generate(
     let case = match case_file {
         Some(p) if p != Path::new("-") => Case::read(p, &opts)?,
         _ => {
-            let mut text = String::new();
-            std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
+            let mut bytes = Vec::new();
+            std::io::Read::read_to_end(&mut std::io::stdin(), &mut bytes)
                 .map_err(|e| Error::io("<stdin>", e))?;
-            parse_case(Path::new("<stdin>"), &text, &opts)?
+            let stdin = Path::new("<stdin>");
+            let text = crate::error::text_from_bytes(stdin, bytes)?;
+            parse_case(stdin, &text, &opts)?
         }
     };
     for w in &case.warnings {

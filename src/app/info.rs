@@ -145,15 +145,25 @@ pub fn summarize_all(paths: &[PathBuf]) -> Result<Summary> {
         s.indat = Some(d);
     }
     s.dim = s.indat.as_ref().map(Indat::dim);
+    let mut unfit = Vec::new();
+    // Coincident particles only in IPART: a run parks every lost particle at one place.
+    let mut note = |name: &str, t: &Particles| {
+        let rows = if name == "IPART" { 0..t.len() } else { 0..0 };
+        for problem in t.problems(3, Some(rows)) {
+            unfit.push(format!("{name}: {problem}"));
+        }
+    };
     if has("IPART") {
         let t = Particles::read(&p("IPART"), s.dim)?;
         s.dim.get_or_insert(t.dim);
         s.ipart_rows = Some(t.len());
+        note("IPART", &t);
     }
     for name in &names {
         if let Some(n) = numbered(name, "PART_") {
             let t = Particles::read(&p(name), s.dim)?;
             s.dim.get_or_insert(t.dim);
+            note(name, &t);
             s.parts.push(Frame {
                 number: n,
                 rows: t.len(),
@@ -179,6 +189,7 @@ pub fn summarize_all(paths: &[PathBuf]) -> Result<Summary> {
     if has("EPART") {
         let t = Particles::read(&p("EPART"), s.dim)?;
         s.dim.get_or_insert(t.dim);
+        note("EPART", &t);
         s.epart = Some(Frame {
             number: 0,
             rows: t.len(),
@@ -244,6 +255,32 @@ pub fn summarize_all(paths: &[PathBuf]) -> Result<Summary> {
         })
         .cloned()
         .collect();
+    // A file named on the command line must be a legacy file; a folder must hold a case.
+    for path in paths {
+        let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
+        if path.is_file() && name.as_ref().is_some_and(|n| s.other_files.contains(n)) {
+            return Err(Error::Unsupported {
+                location: Location::new(path, 0),
+                message: "not a legacy SPHysics file (INDAT, IPART, PART_nnnn, DETPART_nnnn, \
+                          EPART, VORT_nnnn, DT, ENERGY, RESTART, matlabin, gate, wavemaker, \
+                          obstacle, Floating_Bodies.txt/.RESTART, NORMALS.init, \
+                          Tsunami_Landslide.txt)"
+                    .into(),
+            });
+        }
+    }
+    if s.other_files.len() == names.len() {
+        let dir = paths.first().cloned().unwrap_or_default();
+        return Err(Error::Unsupported {
+            location: Location::new(&dir, 0),
+            message: format!(
+                "no SPHysics case here: none of INDAT, IPART, PART_nnnn, EPART, DT, ENERGY, \
+                 RESTART or the generator's object files ({} other files)",
+                names.len()
+            ),
+        });
+    }
+    s.findings.extend(unfit);
     cross_check(&mut s);
     Ok(s)
 }

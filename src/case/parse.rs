@@ -18,7 +18,7 @@
 //! [`Error`]: crate::error::Error
 
 pub use super::questions::{question_ids, question_text};
-use super::reader::{check_characters, read_text, Parser};
+use super::reader::{read_text, Parser};
 pub use super::reader::{FbType, ParseOptions};
 use super::Case;
 use crate::error::Result;
@@ -27,8 +27,9 @@ use std::path::Path;
 /// Parses the text of a case file (`file` names it in errors and is where relative paddle file
 /// names are looked up first).
 pub fn parse_case(file: &Path, text: &str, opts: &ParseOptions) -> Result<Case> {
-    check_characters(file, text.as_bytes())?;
-    Parser::new(file, text, opts).run()
+    // As gfortran reads it: no byte-order mark, lone CRs end lines, no binary content.
+    let text = crate::error::text_from_bytes(file, text.as_bytes().to_vec())?;
+    Parser::new(file, &text, opts).run()
 }
 
 impl Case {

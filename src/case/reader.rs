@@ -33,58 +33,11 @@ pub struct ParseOptions {
     pub fbtype: FbType,
 }
 
-/// The text of the case file `path`: UTF-8 without NUL or other control bytes (other than
-/// tab, LF, CR and form feed), or a located error pointing at the first bad byte.
+/// Reads a case file as gfortran reads standard input ([`crate::error::text_from_bytes`]: a
+/// byte-order mark dropped, lone CRs ending lines, non-UTF-8 bytes read one character per
+/// byte, binary content refused with a located error).
 pub(super) fn read_text(path: &Path) -> Result<String> {
-    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    let not_utf8 = std::str::from_utf8(&bytes).err().map(|e| e.valid_up_to());
-    let control = first_control(&bytes);
-    if let Some(pos) = not_utf8.filter(|&p| control.is_none_or(|c| p < c)) {
-        let found = format!("byte 0x{:02x} (not UTF-8)", bytes[pos]);
-        return Err(binary_error(path, &bytes, pos, found));
-    }
-    check_characters(path, &bytes)?;
-    String::from_utf8(bytes).map_err(|e| {
-        let pos = e.utf8_error().valid_up_to();
-        let found = format!("byte 0x{:02x} (not UTF-8)", e.as_bytes()[pos]);
-        binary_error(path, e.as_bytes(), pos, found)
-    })
-}
-
-/// Position of the first NUL or control byte other than tab, LF, CR and form feed.
-fn first_control(bytes: &[u8]) -> Option<usize> {
-    bytes
-        .iter()
-        .position(|&b| b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c))
-}
-
-/// Refuses NUL and control bytes other than tab, LF, CR and form feed.
-pub(super) fn check_characters(path: &Path, bytes: &[u8]) -> Result<()> {
-    match first_control(bytes) {
-        Some(pos) => {
-            let found = match bytes[pos] {
-                0 => "byte 0x00 (NUL)".to_string(),
-                b => format!("control byte 0x{b:02x}"),
-            };
-            Err(binary_error(path, bytes, pos, found))
-        }
-        None => Ok(()),
-    }
-}
-
-/// The located error for a bad byte at `pos` (line and column counted in bytes).
-fn binary_error(path: &Path, bytes: &[u8], pos: usize, found: String) -> Error {
-    let line = bytes[..pos].iter().filter(|&&b| b == b'\n').count() + 1;
-    let line_start = bytes[..pos]
-        .iter()
-        .rposition(|&b| b == b'\n')
-        .map_or(0, |p| p + 1);
-    Error::parse(
-        Location::new(path, line).with_column(pos - line_start + 1),
-        "file content",
-        "UTF-8 text (a case file is text; comments may hold any UTF-8)",
-        found,
-    )
+    crate::error::read_text(path)
 }
 
 /// One answer: the items read (each knows its line and column).
@@ -224,6 +177,21 @@ impl<'o> Parser<'o> {
         }
         self.warnings.extend(warnings);
         let items = result?;
+        // Infinity, NaN or a value beyond REAL(4) can only give a case that hangs or fills its
+        // outputs with NaN.
+        for (it, (name, k)) in items.iter().zip(&fields) {
+            if *k == Kind::Real {
+                let x = it.real_or(0.0);
+                if !(x.is_finite() && x.abs() <= f64::from(f32::MAX)) {
+                    return Err(self.reject(
+                        it,
+                        name.to_string(),
+                        "a finite number",
+                        it.text.clone(),
+                    ));
+                }
+            }
+        }
         let values = items
             .iter()
             .zip(vars)
@@ -267,6 +235,33 @@ impl<'o> Parser<'o> {
         let vars: Vec<(&str, Kind)> = names.iter().map(|n| (*n, Kind::Real)).collect();
         let a = self.ask(id, &vars)?;
         Ok(std::array::from_fn(|k| a.real(k)))
+    }
+
+    /// Refuses value `k` of answer `a` (question `id`, variable `var`, "" for a one-value
+    /// question) unless it is greater than 0; `why` says what a value ≤ 0 would do.
+    pub(super) fn require_positive(
+        &self,
+        a: &Ans,
+        k: usize,
+        id: &'static str,
+        var: &str,
+        why: &str,
+    ) -> Result<()> {
+        if a.real(k) > 0.0 {
+            return Ok(());
+        }
+        let field = if var.is_empty() {
+            self.text(id).to_string()
+        } else {
+            format!("{} [{var}]", self.text(id))
+        };
+        let it = &a.items[k];
+        let found = if it.value.is_none() {
+            "a null value (empty field or '/'), which keeps the default 0".to_string()
+        } else {
+            it.text.clone()
+        };
+        Err(self.reject(it, field, format!("a value > 0 ({why})"), found))
     }
 
     /// An (x, y, z) answer: 3 values in 3D, (x, z) in 2D with y = 0.

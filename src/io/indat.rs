@@ -45,6 +45,14 @@ macro_rules! indat {
 
             /// Names of the 47 records, in file order (record k is at index k−1).
             pub const NAMES: [&'static str; 47] = [$(stringify!($field),)*];
+
+            /// The REAL records (REAL(4) and `es13.7`) as (record number, name, value).
+            #[allow(clippy::vec_init_then_push)] // pushes generated per record by the macro
+            pub fn real_records(&self) -> Vec<(usize, &'static str, f64)> {
+                let mut v = Vec::new();
+                $( indat!(@real v, self, $n, $kind, $field); )*
+                v
+            }
         }
     };
     (@ty int) => { i32 };
@@ -56,6 +64,9 @@ macro_rules! indat {
     (@write $s:ident, $self:ident, int, $f:ident) => { $s.push_str(&ld_write::int(i64::from($self.$f))) };
     (@write $s:ident, $self:ident, r4, $f:ident) => { $s.push_str(&ld_write::r4($self.$f, $self.dialect)) };
     (@write $s:ident, $self:ident, es, $f:ident) => { $s.push_str(&fixed::es($self.$f, 13, 7)) };
+    (@real $v:ident, $self:ident, $n:literal, int, $f:ident) => {};
+    (@real $v:ident, $self:ident, $n:literal, r4, $f:ident) => { $v.push(($n, stringify!($f), f64::from($self.$f))) };
+    (@real $v:ident, $self:ident, $n:literal, es, $f:ident) => { $v.push(($n, stringify!($f), $self.$f)) };
 }
 
 indat! {
@@ -158,7 +169,7 @@ impl Indat {
 
     /// Writes the file.
     pub fn write(&self, path: &Path) -> Result<()> {
-        std::fs::write(path, self.to_text()).map_err(|e| Error::io(path, e))
+        crate::io::write_whole(path, self.to_text())
     }
 
     /// The dimension of the case: 3D when `dy` or `vly` is non-zero (both are 0 in 2D).

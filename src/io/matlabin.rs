@@ -1,7 +1,7 @@
 //! `matlabin`: np, vlx, vly, vlz, out, nb, nbf, one list-directed value per record; read by
 //! the MATLAB post-processing only (guide §3.2.1.3).
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::fortran::ld_read::LdReader;
 use crate::fortran::ld_write::{self, Dialect};
 use std::path::Path;
@@ -70,6 +70,6 @@ impl Matlabin {
 
     /// Writes the file.
     pub fn write(&self, path: &Path) -> Result<()> {
-        std::fs::write(path, self.to_text()).map_err(|e| Error::io(path, e))
+        crate::io::write_whole(path, self.to_text())
     }
 }

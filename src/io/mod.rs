@@ -239,3 +239,16 @@ pub fn input_file(dir: &Path, name: &str) -> PathBuf {
     }
     here
 }
+
+/// Writes a whole file so that it is never seen half written: the bytes go to a temporary
+/// file beside `path` (`.NAME.partial`), which is then renamed over `path`. A run killed in the
+/// middle leaves the previous version (or none), never a truncated one.
+pub fn write_whole(path: &Path, bytes: impl AsRef<[u8]>) -> crate::Result<()> {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.partial"));
+    std::fs::write(&tmp, bytes).map_err(|e| crate::Error::io(&tmp, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| crate::Error::io(path, e))
+}

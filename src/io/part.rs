@@ -88,6 +88,113 @@ impl Particles {
         }
     }
 
+    /// The names of the columns in file order.
+    pub fn column_labels(&self) -> &'static [&'static str] {
+        match self.dim {
+            Dim::Two => &["x", "z", "u", "w", "rho", "p", "m"],
+            Dim::Three => &["x", "y", "z", "u", "v", "w", "rho", "p", "m"],
+        }
+    }
+
+    /// What makes particles unfit to start a run, at most `limit` of each kind: a row with a
+    /// non-finite value, a mass or density ≤ 0, and two particles of the rows `coincidence`
+    /// at one position (closer than 1e-9 m in every coordinate: the pair loops ignore such
+    /// pairs, so they would overlap for good). Rows are 1-based, as the file's lines. A saved
+    /// frame is checked without `coincidence` (`None`): SPHysics parks every lost particle at
+    /// one place.
+    pub fn problems(
+        &self,
+        limit: usize,
+        coincidence: Option<std::ops::Range<usize>>,
+    ) -> Vec<String> {
+        let mut out = Vec::new();
+        let cols = self.columns();
+        let labels = self.column_labels();
+        let mut bad = 0;
+        for i in 0..self.len() {
+            let found = cols.iter().zip(labels).find(|(c, _)| !c[i].is_finite());
+            let what = match found {
+                Some((c, l)) => Some(format!("{l} = {}", c[i])),
+                None if self.m[i] <= 0.0 => Some(format!("mass m = {} ≤ 0", self.m[i])),
+                None if self.rho[i] <= 0.0 => Some(format!("density rho = {} ≤ 0", self.rho[i])),
+                None => None,
+            };
+            if let Some(w) = what {
+                bad += 1;
+                if bad <= limit {
+                    out.push(format!("row {}: {w}", i + 1));
+                }
+            }
+        }
+        if bad > limit {
+            out.push(format!("{} more rows like these", bad - limit));
+        }
+        let pos = |i: usize| -> [f64; 3] {
+            let y = if self.dim == Dim::Three {
+                self.y[i]
+            } else {
+                0.0
+            };
+            [self.x[i], y, self.z[i]]
+        };
+        let rows = coincidence.map_or(0..0, |r| r.start.min(self.len())..r.end.min(self.len()));
+        let mut order: Vec<usize> = rows
+            .filter(|&i| pos(i).iter().all(|c| c.is_finite()))
+            .collect();
+        order.sort_by(|&a, &b| {
+            let (pa, pb) = (pos(a), pos(b));
+            pa[0]
+                .total_cmp(&pb[0])
+                .then(pa[1].total_cmp(&pb[1]))
+                .then(pa[2].total_cmp(&pb[2]))
+        });
+        let mut same = 0;
+        for w in order.windows(2) {
+            let (pa, pb) = (pos(w[0]), pos(w[1]));
+            if (0..3).all(|k| (pa[k] - pb[k]).abs() <= 1e-9) {
+                same += 1;
+                if same <= limit {
+                    let (a, b) = (w[0].min(w[1]), w[0].max(w[1]));
+                    out.push(format!(
+                        "rows {} and {}: two particles at one position",
+                        a + 1,
+                        b + 1
+                    ));
+                }
+            }
+        }
+        if same > limit {
+            out.push(format!("{} more coincident pairs", same - limit));
+        }
+        out
+    }
+
+    /// Refuses particles that cannot start a run ([`Particles::problems`], coincident particles
+    /// among the rows `coincidence`) with an error located at the first bad row of `file`.
+    pub fn check_start(
+        &self,
+        file: &Path,
+        coincidence: Option<std::ops::Range<usize>>,
+    ) -> Result<()> {
+        let p = self.problems(1, coincidence);
+        let Some(first) = p.first() else {
+            return Ok(());
+        };
+        let row: usize = first
+            .trim_start_matches("rows ")
+            .trim_start_matches("row ")
+            .split(|c: char| !c.is_ascii_digit())
+            .next()
+            .and_then(|n| n.parse().ok())
+            .unwrap_or(0);
+        Err(Error::parse(
+            Location::new(file, row),
+            "particles",
+            "finite values, masses and densities > 0, one particle per position",
+            first.clone(),
+        ))
+    }
+
     /// The columns in file order.
     pub fn columns(&self) -> Vec<&Vec<f64>> {
         match self.dim {
@@ -176,7 +283,7 @@ impl Particles {
 
     /// Writes the text file.
     pub fn write(&self, path: &Path) -> Result<()> {
-        std::fs::write(path, self.to_text()).map_err(|e| Error::io(path, e))
+        crate::io::write_whole(path, self.to_text())
     }
 
     /// The binary (unformatted sequential) variant; `time` may be NaN.

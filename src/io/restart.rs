@@ -32,7 +32,9 @@ impl Restart {
         let mut vals = [0f64; 4];
         let mut ints = [0i64; 2];
         for (k, &(a, b, name)) in cols.iter().enumerate() {
-            let field = line.get(a..b.min(line.len())).unwrap_or("").trim();
+            // Columns are characters (a byte each in the Fortran's files).
+            let field: String = line.chars().skip(a).take(b - a).collect();
+            let field = field.trim();
             let loc = Location::new(file, 1).with_column(a + 1);
             let what = if k % 2 == 0 {
                 "an integer in format i8"
@@ -93,6 +95,6 @@ impl Restart {
 
     /// Writes the file.
     pub fn write(&self, path: &Path) -> Result<()> {
-        std::fs::write(path, self.to_text()).map_err(|e| Error::io(path, e))
+        crate::io::write_whole(path, self.to_text())
     }
 }

@@ -1,7 +1,7 @@
 //! `Tsunami_Landslide.txt`: iopt_RaichlenWedge, and when 1 the beach slope tan(angle)
 //! (guide §3.2.1.3, unit 88).
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::fortran::ld_read::LdReader;
 use crate::fortran::ld_write::{self, Dialect};
 use std::path::Path;
@@ -51,6 +51,6 @@ impl TsunamiLandslide {
 
     /// Writes the file.
     pub fn write(&self, path: &Path) -> Result<()> {
-        std::fs::write(path, self.to_text()).map_err(|e| Error::io(path, e))
+        crate::io::write_whole(path, self.to_text())
     }
 }

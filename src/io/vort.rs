@@ -77,6 +77,6 @@ impl Vort {
 
     /// Writes the file.
     pub fn write(&self, path: &Path) -> Result<()> {
-        std::fs::write(path, self.to_text()).map_err(|e| Error::io(path, e))
+        crate::io::write_whole(path, self.to_text())
     }
 }

@@ -28,7 +28,7 @@ use std::path::Path;
 use crate::io::kinds::Kinds;
 use crate::io::part::Particles;
 use crate::io::Dim;
-use crate::{Error, Result};
+use crate::Result;
 
 struct Appended {
     data: Vec<u8>,
@@ -192,7 +192,7 @@ pub fn vtu_bytes(p: &Particles, kinds: &Kinds, time: Option<f64>) -> Vec<u8> {
 
 /// Writes [`vtu_bytes`] to `path`.
 pub fn write_vtu(path: &Path, p: &Particles, kinds: &Kinds, time: Option<f64>) -> Result<()> {
-    std::fs::write(path, vtu_bytes(p, kinds, time)).map_err(|e| Error::io(path, e))
+    crate::io::write_whole(path, vtu_bytes(p, kinds, time))
 }
 
 /// A ParaView Collection (`.pvd`) listing `entries` as `(time, file)` pairs, in the given
@@ -218,7 +218,7 @@ pub fn pvd_text(entries: &[(f64, String)]) -> String {
 
 /// Writes [`pvd_text`] to `path`.
 pub fn write_pvd(path: &Path, entries: &[(f64, String)]) -> Result<()> {
-    std::fs::write(path, pvd_text(entries)).map_err(|e| Error::io(path, e))
+    crate::io::write_whole(path, pvd_text(entries))
 }
 
 #[cfg(test)]

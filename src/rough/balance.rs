@@ -4,6 +4,7 @@
 
 use crate::error::{Error, Result};
 use crate::io::flume_forces::{FlumeRow, HEADER};
+use crate::solver::checkpoint::{Reader, Writer};
 use crate::solver::output::legacy::open;
 use crate::solver::output::{Observer, RunView};
 use crate::solver::step::Core;
@@ -51,6 +52,63 @@ impl FlumeForces {
 }
 
 impl<const D: usize> Observer<D> for FlumeForces {
+    fn state_name(&self) -> Option<&'static str> {
+        Some("FLUME_FORCES")
+    }
+
+    fn save(&self, w: &mut Writer) -> Result<()> {
+        let len = self
+            .file
+            .metadata()
+            .map_err(|e| Error::io(&self.path, e))?
+            .len();
+        w.u64(len);
+        let t = &self.sums;
+        for v in [
+            t.time,
+            t.interval,
+            t.mass,
+            t.drive,
+            t.drag_bed,
+            t.drag_wall,
+            t.react_bed,
+            t.react_wall,
+            t.px,
+        ] {
+            w.f64(v);
+        }
+        w.bool(self.drive.is_some());
+        let (lost, d) = self.drive.unwrap_or((0, 0.0));
+        w.usize(lost);
+        w.f64(d);
+        Ok(())
+    }
+
+    fn load(&mut self, r: &mut Reader) -> Result<()> {
+        let len = r.u64("FLUME_FORCES length")?;
+        self.file
+            .set_len(len)
+            .map_err(|e| Error::io(&self.path, e))?;
+        let t = &mut self.sums;
+        for v in [
+            &mut t.time,
+            &mut t.interval,
+            &mut t.mass,
+            &mut t.drive,
+            &mut t.drag_bed,
+            &mut t.drag_wall,
+            &mut t.react_bed,
+            &mut t.react_wall,
+            &mut t.px,
+        ] {
+            *v = r.f64("FLUME_FORCES sums")?;
+        }
+        let some = r.bool("drive")?;
+        let (lost, d) = (r.usize("drive")?, r.f64("drive")?);
+        self.drive = some.then_some((lost, d));
+        Ok(())
+    }
+
     /// Adds one step's force balance, weighted by its `dt`.
     fn stepped(&mut self, run: &RunView<D>, dt: f64) -> Result<()> {
         let core = run.core;

@@ -190,6 +190,68 @@ pub struct RunConfig {
     pub fixes: Fixes,
 }
 
+/// Refuses the values that can only give a run that hangs, never ends or fills its files with
+/// NaN: any non-finite REAL record (the rough-channel block is checked when it is read), a time
+/// step, end time or output interval ≤ 0, a CFL number ≤ 0 with the variable time step, and
+/// a non-positive EoS stiffness, reference density or exponent, or a negative XSPH ε or
+/// viscosity. Located at the record.
+pub fn check_values(d: &Indat, file: &Path) -> Result<()> {
+    let refuse = |rec: usize, expected: &str, found: String| {
+        Err(Error::parse(
+            Location::new(file, rec),
+            format!("INDAT record {rec} ({})", Indat::NAMES[rec - 1]),
+            expected,
+            found,
+        ))
+    };
+    for (rec, _, v) in d.real_records() {
+        if !v.is_finite() {
+            return refuse(rec, "a finite number", v.to_string());
+        }
+    }
+    let positive = [
+        (
+            30,
+            f64::from(d.dt),
+            "a time step > 0 (time would not advance)",
+        ),
+        (31, f64::from(d.tmax), "an end time > 0"),
+        (
+            32,
+            f64::from(d.out),
+            "an output interval > 0 (a PART file every step otherwise)",
+        ),
+        (16, f64::from(d.rho0), "a reference density > 0"),
+    ];
+    for (rec, v, what) in positive {
+        if v <= 0.0 {
+            return refuse(rec, what, v.to_string());
+        }
+    }
+    if d.ivar_dt == 1 && d.cfl_number <= 0.0 {
+        return refuse(
+            38,
+            "a CFL number > 0 with the variable time step (dt = CFL · min(dt1, dt2))",
+            d.cfl_number.to_string(),
+        );
+    }
+    if matches!(d.i_eos, 1 | 3) {
+        if d.b <= 0.0 {
+            return refuse(12, "B > 0 (no pressure otherwise)", d.b.to_string());
+        }
+        if d.gamma < 1.0 {
+            return refuse(13, "γ ≥ 1", d.gamma.to_string());
+        }
+    }
+    if d.eps < 0.0 {
+        return refuse(15, "an XSPH ε ≥ 0", d.eps.to_string());
+    }
+    if d.viscos_val < 0.0 {
+        return refuse(17, "a viscosity value ≥ 0", d.viscos_val.to_string());
+    }
+    Ok(())
+}
+
 /// A located error about INDAT record `rec` (`name`).
 fn bad(file: &Path, rec: usize, name: &str, v: i32, what: &str) -> Error {
     Error::parse(
@@ -209,6 +271,18 @@ impl RunConfig {
                 Location::new(file, 25),
                 "INDAT record 25 (h)",
                 "a positive smoothing length",
+                d.h.to_string(),
+            ));
+        }
+        check_values(d, file)?;
+        // A smoothing length far from the spacing gives a neighbour grid of absurd size (or
+        // particles with no neighbours): SPHysicsgen sets h ≈ 0.9–1.5 spacings.
+        let dmax = d.dx.max(d.dy).max(d.dz);
+        if dmax > 0.0 && !(0.25 * dmax..=10.0 * dmax).contains(&h) {
+            return Err(Error::parse(
+                Location::new(file, 25),
+                "INDAT record 25 (h)",
+                format!("a smoothing length of 0.25 to 10 particle spacings (spacing {dmax})"),
                 d.h.to_string(),
             ));
         }

@@ -43,10 +43,25 @@ impl Parser<'_> {
         self.viscosity(c)?;
         c.vorticity = self.int("vorticity")?.value;
         c.eos = self.code("eos", EOS, "equation of state")?.value;
-        c.h_swl = self.real("h_swl")?;
+        let a = self.ask("h_swl", &[("", Kind::Real)])?;
+        c.h_swl = a.real(0);
+        if c.eos != 2 {
+            // B = coef² ρ0 g h_SWL / 7: no pressure without a depth and a sound speed.
+            self.require_positive(&a, 0, "h_swl", "", "B is proportional to it")?;
+        }
         match c.eos {
             2 => c.te0 = self.real("te0")?,
-            _ => c.coef_sound = self.real("coef_sound")?,
+            _ => {
+                let a = self.ask("coef_sound", &[("", Kind::Real)])?;
+                c.coef_sound = a.real(0);
+                self.require_positive(
+                    &a,
+                    0,
+                    "coef_sound",
+                    "",
+                    "the sound speed is it times √(g h_SWL)",
+                )?;
+            }
         }
         self.boundary_conditions(c)
     }

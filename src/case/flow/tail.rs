@@ -9,16 +9,29 @@ use crate::fortran::ld_read::Kind;
 
 impl Parser<'_> {
     /// tmax, out … h_coefficient.
+    /// tmax, out … h_coefficient. A time, interval, time step, CFL number or h coefficient
+    /// of 0 or less can only give a run that never starts, never ends or writes without end:
+    /// refused.
     pub(super) fn run_control(&mut self, c: &mut Case) -> Result<()> {
-        [c.tmax, c.out] = self.reals("tmax_out", ["tmax", "out"])?;
+        let a = self.ask("tmax_out", &[("tmax", Kind::Real), ("out", Kind::Real)])?;
+        [c.tmax, c.out] = [a.real(0), a.real(1)];
+        self.require_positive(&a, 0, "tmax_out", "tmax", "the run's end time")?;
+        self.require_positive(&a, 1, "tmax_out", "out", "a PART file every step otherwise")?;
         c.trec_ini = self.real("trec_ini")?;
         [c.dtrec_det, c.t_sta_det, c.t_end_det] =
             self.reals("detail", ["dtrec_det", "t_sta_det", "t_end_det"])?;
         let a = self.ask("dt", &[("dt", Kind::Real), ("ivar_dt", Kind::Int)])?;
         c.dt = a.real(0);
         c.ivar_dt = a.int(1);
-        c.cfl = self.real("cfl")?;
-        c.h_coefficient = self.real("h_coefficient")?;
+        self.require_positive(&a, 0, "dt", "dt", "time would not advance")?;
+        let a = self.ask("cfl", &[("", Kind::Real)])?;
+        c.cfl = a.real(0);
+        if c.ivar_dt == 1 {
+            self.require_positive(&a, 0, "cfl", "", "the variable time step is CFL times it")?;
+        }
+        let a = self.ask("h_coefficient", &[("", Kind::Real)])?;
+        c.h_coefficient = a.real(0);
+        self.require_positive(&a, 0, "h_coefficient", "", "h is it times the spacing")?;
         Ok(())
     }
 
