@@ -61,13 +61,34 @@ fn restart_mode_1_continues_from_the_last_part() {
     let text = std::fs::read_to_string(dir.join("DT")).unwrap();
     assert_eq!(text.matches("dt_new").count(), 1);
     assert!(Dt::read(&dir.join("DT")).unwrap().rows.len() > rows_before);
-    // ENERGY is rewritten from the restart time.
+    // DT rows never go back in time or repeat: the first run's EPART row (after the restart
+    // frame) is dropped, the restart frame's own row kept.
+    // (Only the last row, EPART's, may share the last PART's time, as in any SPHysics run.)
+    let dt = Dt::read(&dir.join("DT")).unwrap();
+    let n = dt.rows.len();
+    for w in dt.rows[..n - 1].windows(2) {
+        assert!(
+            w[1].time > w[0].time,
+            "DT goes back: {} then {}",
+            w[0].time,
+            w[1].time
+        );
+    }
+    // ENERGY keeps the first run's history before the restart time, then continues.
     let e = sphysics::io::energy::Energy::read(&dir.join("ENERGY")).unwrap();
+    assert_eq!(e.rows[0][0], 0.0, "the history from t = 0 is kept");
     assert!(
-        (e.rows[0][0] - r.time).abs() < 1e-6,
-        "first ENERGY row at {}",
-        e.rows[0][0]
+        e.rows.iter().any(|row| (row[0] - r.time).abs() < 1e-6),
+        "a row at the restart"
     );
+    for w in e.rows.windows(2) {
+        assert!(
+            w[1][0] > w[0][0],
+            "ENERGY goes back: {} then {}",
+            w[0][0],
+            w[1][0]
+        );
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -41,13 +41,25 @@ impl Bench {
                 "CPU ns per neighbour interaction: {:.2}",
                 1e9 * self.cpu_s / s.interactions.max(1) as f64
             ),
+            format!(
+                "health check: {:.2} us per step, {:.3} % of the main loop's wall time",
+                1e6 * s.health_s / s.steps.max(1) as f64,
+                100.0 * s.health_s / s.wall_s.max(f64::MIN_POSITIVE)
+            ),
         ]
     }
 }
 
 /// Runs `steps` steps of the case folder or Case file `case` (generated into a temporary
-/// folder with the question flow of `dim`) on `threads` threads, without output.
-pub fn bench(case: &Path, steps: u64, threads: Option<usize>, dim: Dim) -> Result<Bench> {
+/// folder with the question flow of `dim`) on `threads` threads, without output; `health`
+/// switches the run's health check on (the default) or off, to measure its cost.
+pub fn bench(
+    case: &Path,
+    steps: u64,
+    threads: Option<usize>,
+    dim: Dim,
+    health: bool,
+) -> Result<Bench> {
     let dir = if case.is_dir() {
         case.to_path_buf()
     } else {
@@ -61,6 +73,7 @@ pub fn bench(case: &Path, steps: u64, threads: Option<usize>, dim: Dim) -> Resul
         dir,
         max_steps: Some(steps),
         no_output: true,
+        health: health.then(Default::default),
         ..Default::default()
     })?;
     Ok(Bench {

@@ -6,6 +6,7 @@ use super::progress::{reporter, Style};
 use crate::case::parse::FbType;
 use crate::error::{Error, Location, Result};
 use crate::io::Dim;
+use crate::solver::health::Limits;
 use crate::solver::run::{run_with, Fixes, RunOptions, RunSummary};
 use std::path::{Path, PathBuf};
 
@@ -27,6 +28,27 @@ pub struct Solve {
     pub vtu: Option<PathBuf>,
     /// How progress is shown.
     pub style: Style,
+    /// Continue from the folder's CHECKPOINT.
+    pub resume: bool,
+    /// The health check's thresholds (`None`: off).
+    pub health: Option<Limits>,
+}
+
+impl Solve {
+    /// The folder `dir` run with every default: all cores, INDAT's tmax, no fix, no ParaView
+    /// files, progress on the terminal or one line per frame, the default health check.
+    pub fn new(dir: &Path) -> Self {
+        Self {
+            dir: dir.to_path_buf(),
+            threads: None,
+            tmax: None,
+            fixes: Vec::new(),
+            vtu: None,
+            style: Style::Auto,
+            resume: false,
+            health: Some(Limits::default()),
+        }
+    }
 }
 
 /// The quirk fixes of `--fix` names.
@@ -53,6 +75,8 @@ pub fn solve(o: &Solve) -> Result<RunSummary> {
             tmax: o.tmax,
             fixes,
             vtu: o.vtu.as_ref().map(|v| o.dir.join(v)),
+            resume: o.resume,
+            health: o.health,
             ..Default::default()
         },
         rep.as_mut(),
@@ -89,12 +113,9 @@ pub fn demo(output: &Path, tmax: f64, threads: Option<usize>) -> Result<RunSumma
     std::fs::write(&case, DEMO_CASE).map_err(|e| Error::io(&case, e))?;
     super::generate::generate(Dim::Three, Some(&case), output, FbType::Auto)?;
     solve(&Solve {
-        dir: output.to_path_buf(),
         threads,
         tmax: Some(tmax),
-        fixes: Vec::new(),
-        vtu: None,
-        style: Style::Auto,
+        ..Solve::new(output)
     })
 }
 
@@ -102,18 +123,23 @@ pub fn demo(output: &Path, tmax: f64, threads: Option<usize>) -> Result<RunSumma
 /// Fortran's stdout; returns the process exit code.
 pub fn legacy() -> i32 {
     let o = Solve {
-        dir: PathBuf::from("."),
-        threads: None,
-        tmax: None,
-        fixes: Vec::new(),
-        vtu: None,
         style: Style::Legacy,
+        ..Solve::new(Path::new("."))
     };
     match solve(&o) {
         Ok(_) => 0,
         Err(e) => {
             eprintln!("error: {e}");
-            1
+            exit_code(&e)
         }
+    }
+}
+
+/// The exit code of a failed command: 4 for a run stopped by its health check (or for too
+/// many particles lost at once), 1 for any other error.
+pub fn exit_code(e: &crate::Error) -> i32 {
+    match e {
+        crate::Error::Unstable { .. } => 4,
+        _ => 1,
     }
 }

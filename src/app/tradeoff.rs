@@ -202,6 +202,49 @@ pub fn score(outcomes: &mut [Outcome], reference: &Outcome, rho0: f64, p_scale: 
     }
 }
 
+/// The box case `base` (one fill region whose lower corner sits one spacing off the walls) at
+/// the particle spacing `dx`: the spacings scaled, the fluid kept one spacing off the walls, a
+/// layer thinner than a spacing kept one layer. At the case's own spacing the case comes back
+/// as shipped (so a run at it is shared with the other families' base instead of differing in
+/// the last bit of a region limit).
+pub fn at_spacing(base: &Case, dx: f64) -> Case {
+    let base_dx = match &base.geometry {
+        Geometry::Box(b) => b.d[0],
+        _ => 0.0,
+    };
+    let mut c = base.clone();
+    let rescale = (dx - base_dx).abs() > 1e-12 * base_dx.abs();
+    if let (true, Geometry::Box(b)) = (rescale, &mut c.geometry) {
+        let ratio = dx / base_dx;
+        for (k, d) in b.d.iter_mut().enumerate() {
+            if *d > 0.0 && (k != 1 || c.dim == Dim::Three) {
+                *d *= ratio;
+            }
+        }
+        let l = b.l;
+        if let Initial::Fill { regions, .. } = &mut b.initial {
+            for r in regions.iter_mut() {
+                for (k, &lk) in l.iter().enumerate() {
+                    let thin = r.max[k] - r.min[k] < base_dx - 1e-9;
+                    let width = r.max[k] - r.min[k];
+                    // Keep the fluid one spacing off the walls at every resolution...
+                    if (r.min[k] - base_dx).abs() < 1e-9 {
+                        r.min[k] = dx;
+                    }
+                    if (r.max[k] - (lk - base_dx)).abs() < 1e-9 {
+                        r.max[k] = lk - dx;
+                    }
+                    // ...and a layer thinner than a spacing (case 5's wet bed) one layer.
+                    if thin {
+                        r.max[k] = r.min[k] + width;
+                    }
+                }
+            }
+        }
+    }
+    c
+}
+
 /// Case 1-like families around `base` (a 2D or 3D box case with one fill region whose lower
 /// corner sits one spacing off the walls): resolution `dxs` (the first is the base), the
 /// four kernels, the four integrators, filter off/30/10, kernel corrections.
@@ -215,43 +258,8 @@ pub fn families(base: &Case, dxs: &[f64]) -> Vec<Variant> {
             fixes,
         })
     };
-    let base_dx = match &base.geometry {
-        Geometry::Box(b) => b.d[0],
-        _ => 0.0,
-    };
     for &dx in dxs {
-        let mut c = base.clone();
-        // The case's own spacing is the case as shipped (so the run is shared with the other
-        // families' base instead of differing in the last bit of a region limit).
-        let rescale = (dx - base_dx).abs() > 1e-12 * base_dx.abs();
-        if let (true, Geometry::Box(b)) = (rescale, &mut c.geometry) {
-            let ratio = dx / base_dx;
-            for (k, d) in b.d.iter_mut().enumerate() {
-                if *d > 0.0 && (k != 1 || c.dim == Dim::Three) {
-                    *d *= ratio;
-                }
-            }
-            let l = b.l;
-            if let Initial::Fill { regions, .. } = &mut b.initial {
-                for r in regions.iter_mut() {
-                    for (k, &lk) in l.iter().enumerate() {
-                        let thin = r.max[k] - r.min[k] < base_dx - 1e-9;
-                        let width = r.max[k] - r.min[k];
-                        // Keep the fluid one spacing off the walls at every resolution...
-                        if (r.min[k] - base_dx).abs() < 1e-9 {
-                            r.min[k] = dx;
-                        }
-                        if (r.max[k] - (lk - base_dx)).abs() < 1e-9 {
-                            r.max[k] = lk - dx;
-                        }
-                        // ...and a layer thinner than a spacing (case 5's wet bed) one layer.
-                        if thin {
-                            r.max[k] = r.min[k] + width;
-                        }
-                    }
-                }
-            }
-        }
+        let c = at_spacing(base, dx);
         push("resolution", format!("dx = {dx}"), c, Fixes::default());
     }
     for &(_, k, name) in Kernel::ALL {

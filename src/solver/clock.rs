@@ -3,7 +3,9 @@
 //! depends on. With the `time-f64` fix the time is accumulated in double beside it, and that
 //! sum is what the run compares and reports.
 
+use crate::error::Result;
 use crate::io::restart::Restart;
+use crate::solver::checkpoint::{Reader, Writer};
 
 /// Time, time step and step counter of a run. SPHysics: `time`, `dt`, `itime`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -65,6 +67,26 @@ impl Clock {
     /// The time step as the integrators take it.
     pub fn dt64(&self) -> f64 {
         f64::from(self.dt)
+    }
+
+    /// Writes the clock into a checkpoint, bit for bit.
+    pub fn save(&self, w: &mut Writer) {
+        w.u64(self.itime);
+        w.f32(self.dt);
+        w.f32(self.time);
+        w.f64(self.time64);
+        w.bool(self.double);
+    }
+
+    /// Reads what [`Clock::save`] wrote.
+    pub fn load(r: &mut Reader) -> Result<Self> {
+        Ok(Self {
+            itime: r.u64("itime")?,
+            dt: r.f32("dt")?,
+            time: r.f32("time")?,
+            time64: r.f64("time (f64)")?,
+            double: r.bool("time-f64")?,
+        })
     }
 
     /// Ends a step: counts it, sets the next step's dt and advances the time by `by`.

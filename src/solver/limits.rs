@@ -28,6 +28,11 @@ pub struct Domain<const D: usize> {
     pub xtrash: f64,
     /// Particles parked so far.
     pub lost: usize,
+    /// Of them, those that left through the floor (below the lowest boundary particle).
+    pub lost_floor: usize,
+    /// The last one parked: its index, where it left and whether through the floor (for the
+    /// health check's message; not kept in a checkpoint).
+    pub last_lost: Option<(usize, SVector<f64, D>, bool)>,
 }
 
 impl<const D: usize> Domain<D> {
@@ -66,6 +71,8 @@ impl<const D: usize> Domain<D> {
             periodic,
             xtrash: 2.0 * (xmax_all + 0.1 * cfg.h),
             lost: 0,
+            lost_floor: 0,
+            last_lost: None,
         }
     }
 
@@ -75,6 +82,7 @@ impl<const D: usize> Domain<D> {
     /// [`MAX_LOST_AT_ONCE`] or more leave in one call.
     pub fn check(&mut self, s: &mut State<D>, parked: &mut Vec<usize>, file: &Path) -> Result<()> {
         let mut ncases = 0;
+        let mut first: Option<(usize, SVector<f64, D>, bool)> = None;
         for a in s.nb..s.len() {
             if s.iflag[a] != 1 {
                 continue;
@@ -95,6 +103,12 @@ impl<const D: usize> Domain<D> {
             if out {
                 ncases += 1;
                 self.lost += 1;
+                let floor = x[vert] < self.min[vert];
+                if floor {
+                    self.lost_floor += 1;
+                }
+                first.get_or_insert((a, x, floor));
+                self.last_lost = Some((a, x, floor));
                 s.iflag[a] = 0;
                 let mut p = SVector::<f64, D>::zeros();
                 p[0] = self.xtrash;
@@ -114,12 +128,18 @@ impl<const D: usize> Domain<D> {
                 }
             }
         }
-        if ncases >= MAX_LOST_AT_ONCE {
-            return Err(Error::Unsupported {
+        if let (true, Some((a, x, floor))) = (ncases >= MAX_LOST_AT_ONCE, first) {
+            let at: Vec<String> = x.iter().map(|c| format!("{c:.6}")).collect();
+            return Err(Error::Unstable {
                 location: Location::new(file, 0),
                 message: format!(
-                    "{ncases} particles left the domain in one step (SPHysics stops at {})",
-                    MAX_LOST_AT_ONCE
+                    "{ncases} particles left the domain in one check (SPHysics stops at {}); the \
+                     first, particle {} (fluid), left through the {} at ({}): the flow has blown \
+                     up or the container is too small",
+                    MAX_LOST_AT_ONCE,
+                    a + 1,
+                    if floor { "floor" } else { "side" },
+                    at.join(", ")
                 ),
             });
         }

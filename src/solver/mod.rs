@@ -10,6 +10,7 @@
 //! kept in REAL(4) as SPHysics does ([`clock`]).
 
 pub mod boundary;
+pub mod checkpoint;
 pub mod clock;
 pub mod config;
 pub mod correction;
@@ -17,12 +18,14 @@ pub mod dispatch;
 pub mod eos;
 pub mod filter;
 pub mod forces;
+pub mod health;
 pub mod hooks;
 pub mod integrator;
 pub mod kernel;
 pub mod limits;
 pub mod neighbours;
 pub mod output;
+pub mod resume;
 pub mod run;
 pub mod shifting;
 pub mod state;

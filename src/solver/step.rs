@@ -7,6 +7,7 @@
 //! puts a run's together.
 
 use super::boundary;
+use super::checkpoint::{Reader, Writer};
 use super::config::RunConfig;
 use super::dispatch::Physics;
 use super::eos::EosModel;
@@ -145,6 +146,127 @@ impl<const D: usize> Core<D> {
         })
     }
 
+    /// Writes everything of the core the next step reads into a checkpoint: the particles
+    /// (every attribute), the running figures, the lists' positions, the DBC counter, the
+    /// summation walls' offsets, the parked particles not yet cleared, the container.
+    pub fn save(&self, w: &mut Writer) {
+        let s = &self.s;
+        w.usize(s.nb);
+        w.usize(s.nbf);
+        w.vecs(&s.x);
+        w.vecs(&s.v);
+        for a in [&s.rho, &s.p, &s.c, &s.m, &s.vol, &s.te] {
+            w.f64s(a);
+        }
+        w.u8s(&s.iflag);
+        w.vecs(&s.acc);
+        w.f64s(&s.rdot);
+        w.f64s(&s.tedot);
+        w.vecs(&s.xcor);
+        w.mats(&s.tau);
+        let f = &self.facts;
+        for v in [f.visc_dt, f.dt1, f.dt2, f.dt_new, f.drag_x[0], f.drag_x[1]] {
+            w.f64(v);
+        }
+        for v in [f.interactions, f.evaluations, f.list_builds] {
+            w.u64(v);
+        }
+        w.vecs(&self.lists.x0);
+        let active: Vec<u8> = self.lists.active.iter().map(|&b| u8::from(b)).collect();
+        w.u8s(&active);
+        w.i64(self.dbc_count);
+        w.f64s(&self.wall_offset);
+        w.usizes(&self.parked);
+        let dm = &self.domain;
+        for v in [&dm.min, &dm.max, &dm.periodic.length, &dm.periodic.min] {
+            w.f64s(v);
+        }
+        w.f64(dm.xtrash);
+        w.usize(dm.lost);
+        w.usize(dm.lost_floor);
+    }
+
+    /// Reads what [`Core::save`] wrote, over a core set up for the same case, and rebuilds
+    /// the neighbour lists from the saved build positions (the lists are a function of them).
+    pub fn load(&mut self, r: &mut Reader) -> Result<()> {
+        let n = self.s.len();
+        let (nb, nbf) = (r.usize("nb")?, r.usize("nbf")?);
+        if (nb, nbf) != (self.s.nb, self.s.nbf) {
+            return Err(r.error(
+                "nb, nbf",
+                &format!("{}, {} as in INDAT", self.s.nb, self.s.nbf),
+                format!("{nb}, {nbf}"),
+            ));
+        }
+        let s = &mut self.s;
+        s.x = r.vecs("x", Some(n))?;
+        s.v = r.vecs("v", Some(n))?;
+        for (a, name) in [
+            (&mut s.rho, "rho"),
+            (&mut s.p, "p"),
+            (&mut s.c, "c"),
+            (&mut s.m, "m"),
+            (&mut s.vol, "vol"),
+            (&mut s.te, "te"),
+        ] {
+            *a = r.f64s(name, Some(n))?;
+        }
+        s.iflag = r.u8s("iflag", Some(n))?;
+        s.acc = r.vecs("acc", Some(n))?;
+        s.rdot = r.f64s("rdot", Some(n))?;
+        s.tedot = r.f64s("tedot", Some(n))?;
+        s.xcor = r.vecs("xcor", Some(n))?;
+        s.tau = r.mats("tau", Some(n))?;
+        let f = &mut self.facts;
+        let [bed, wall] = &mut f.drag_x;
+        for v in [
+            &mut f.visc_dt,
+            &mut f.dt1,
+            &mut f.dt2,
+            &mut f.dt_new,
+            bed,
+            wall,
+        ] {
+            *v = r.f64("facts")?;
+        }
+        for v in [&mut f.interactions, &mut f.evaluations, &mut f.list_builds] {
+            *v = r.u64("facts")?;
+        }
+        self.lists.x0 = r.vecs("list positions", None)?;
+        self.lists.active = r
+            .u8s("list flags", None)?
+            .into_iter()
+            .map(|b| b != 0)
+            .collect();
+        self.dbc_count = r.i64("dbc counter")?;
+        self.wall_offset = r.f64s("wall offsets", None)?;
+        self.parked = r.usizes("parked")?;
+        let dm = &mut self.domain;
+        for (v, name) in [
+            (&mut dm.min, "container min"),
+            (&mut dm.max, "container max"),
+            (&mut dm.periodic.length, "periods"),
+            (&mut dm.periodic.min, "period origins"),
+        ] {
+            let x = r.f64s(name, Some(D))?;
+            v.copy_from_slice(&x);
+        }
+        dm.xtrash = r.f64("xtrash")?;
+        dm.lost = r.usize("lost")?;
+        dm.lost_floor = r.usize("lost through the floor")?;
+        if !self.lists.x0.is_empty() {
+            let radius = 2.0 * self.cfg.h + SKIN * self.cfg.h;
+            self.lists.nl = neighbours::build(
+                &self.lists.x0,
+                &self.lists.active,
+                radius,
+                &self.domain.periodic,
+                self.s.nb,
+            );
+        }
+        Ok(())
+    }
+
     /// The fluid particles.
     pub fn fluid(&self) -> std::ops::Range<usize> {
         self.s.nb..self.s.len()
@@ -224,9 +346,10 @@ impl<const D: usize> Core<D> {
         self.s.v[a] + self.s.xcor[a]
     }
 
-    /// The variable time step (docs/solver/integrators.md §7): sets dt1, dt2 and dt_new of
-    /// [`Facts`] and returns dt_new.
-    pub fn vts(&mut self) -> f64 {
+    /// The two time-step limits of the variable time step (docs/solver/integrators.md §7)
+    /// for the current rates: dt1 = √(h/|a|max) (gravity added for the particle of the largest
+    /// pair acceleration), dt2 = h/(c_max + h visc_dt).
+    pub fn dt_limits(&self) -> (f64, f64) {
         let mut fmax = -1.0;
         let mut ifa = None;
         let mut cs_max = 0.0f64;
@@ -243,14 +366,23 @@ impl<const D: usize> Core<D> {
             None => self.g.norm(),
         };
         let h = self.cfg.h;
-        let facts = &mut self.facts;
-        facts.dt1 = (h / f).sqrt();
-        facts.dt2 = if cs_max > 0.0 {
-            h / (cs_max + h * facts.visc_dt)
+        let dt1 = (h / f).sqrt();
+        let dt2 = if cs_max > 0.0 {
+            h / (cs_max + h * self.facts.visc_dt)
         } else {
-            facts.dt1
+            dt1
         };
-        facts.dt_new = self.cfg.cfl * facts.dt1.min(facts.dt2);
+        (dt1, dt2)
+    }
+
+    /// The variable time step (docs/solver/integrators.md §7): sets dt1, dt2 and dt_new of
+    /// [`Facts`] and returns dt_new = CFL · min(dt1, dt2).
+    pub fn vts(&mut self) -> f64 {
+        let (dt1, dt2) = self.dt_limits();
+        let facts = &mut self.facts;
+        facts.dt1 = dt1;
+        facts.dt2 = dt2;
+        facts.dt_new = self.cfg.cfl * dt1.min(dt2);
         facts.dt_new
     }
 

@@ -1,6 +1,7 @@
 //! One run's time step put together (docs/ARCHITECTURE.md §3): the integrator the
 //! configuration names, the stage hooks it asks for, over the run's [`Core`].
 
+use super::checkpoint::{Reader, Writer};
 use super::hooks::{Hooks, Update};
 use super::integrator::{Beeman, Integrator, PredictorCorrector, Symplectic, Verlet};
 use super::step::Core;
@@ -60,6 +61,25 @@ impl<const D: usize> Stepper<D> {
     /// The hooks' names, in calling order.
     pub fn hook_names(&self) -> Vec<&'static str> {
         self.hooks.names()
+    }
+
+    /// Writes the core and the integrator's history into a checkpoint (the hooks keep no
+    /// state between steps).
+    pub fn save(&self, w: &mut Writer) {
+        self.core.save(w);
+        w.str(self.integrator.name());
+        self.integrator.save(w);
+    }
+
+    /// Reads what [`Stepper::save`] wrote, over a stepper set up for the same case.
+    pub fn load(&mut self, r: &mut Reader) -> Result<()> {
+        self.core.load(r)?;
+        let name = r.str("integrator")?;
+        if name != self.integrator.name() {
+            return Err(r.error("integrator", self.integrator.name(), name));
+        }
+        let n = self.core.s.len();
+        self.integrator.load(r, n)
     }
 
     /// One step of length `dt`: the integrator, then the hooks after the step. Returns the

@@ -107,15 +107,16 @@ fn dispatch(command: Command) -> sphysics::Result<i32> {
     }
 }
 
-/// Parses the arguments and runs; prints errors; exit code 0 ok, 1 error, 2 usage (or what
-/// the command returns, e.g. 3 for a diff outside tolerance).
+/// Parses the arguments and runs; prints errors; exit code 0 ok, 1 error, 2 usage, 4 a run
+/// stopped by its health check (or what the command returns, e.g. 3 for a diff outside
+/// tolerance).
 fn main() {
     let code = match Cli::try_parse() {
         Ok(cli) => match dispatch(cli.command) {
             Ok(code) => code,
             Err(e) => {
                 eprintln!("error: {e}");
-                1
+                sphysics::app::solve::exit_code(&e)
             }
         },
         Err(e) => {

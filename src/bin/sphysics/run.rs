@@ -2,6 +2,7 @@
 
 use sphysics::app::progress::Style;
 use sphysics::app::solve::{solve, Solve};
+use sphysics::solver::health::Limits;
 use std::path::{Path, PathBuf};
 
 /// Options shared by the commands that run the solver.
@@ -21,11 +22,33 @@ pub struct SolverArgs {
     /// folder, relative to the case folder (`--vtu` alone: `vtu`).
     #[arg(long, value_name = "DIR", num_args = 0..=1, default_missing_value = "vtu")]
     pub vtu: Option<PathBuf>,
+    /// Continue an interrupted run from its CHECKPOINT (written at every PART output) to the
+    /// byte-identical result of an uninterrupted run.
+    #[arg(long)]
+    pub resume: bool,
+    /// Health check: stop when a fluid density leaves ρ0 · (1 ± this).
+    #[arg(long, value_name = "FRACTION", default_value_t = Limits::default().density)]
+    pub health_density: f64,
+    /// Health check: stop when the time step falls below this fraction of INDAT's dt.
+    #[arg(long, value_name = "FRACTION", default_value_t = Limits::default().dt_floor)]
+    pub health_dt: f64,
+    /// Health check: stop when more than this fraction of the fluid has left the domain.
+    #[arg(long, value_name = "FRACTION", default_value_t = Limits::default().lost)]
+    pub health_lost: f64,
+    /// Health check: report a failed check and go on instead of stopping.
+    #[arg(long)]
+    pub keep_going: bool,
 }
 
 impl SolverArgs {
     /// Runs the case folder `dir` with these options.
     pub fn solve(self, dir: &Path) -> sphysics::Result<i32> {
+        let health = Limits {
+            density: self.health_density,
+            dt_floor: self.health_dt,
+            lost: self.health_lost,
+            keep_going: self.keep_going,
+        };
         solve(&Solve {
             dir: dir.to_path_buf(),
             threads: self.threads,
@@ -33,6 +56,8 @@ impl SolverArgs {
             fixes: self.fixes,
             vtu: self.vtu,
             style: Style::Auto,
+            resume: self.resume,
+            health: Some(health),
         })?;
         Ok(0)
     }

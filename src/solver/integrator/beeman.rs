@@ -3,6 +3,7 @@
 
 use super::{evaluate, Integrator, Saved};
 use crate::error::Result;
+use crate::solver::checkpoint::{Reader, Writer};
 use crate::solver::hooks::{Hooks, Update};
 use crate::solver::step::Core;
 use nalgebra::SVector;
@@ -43,6 +44,27 @@ impl<const D: usize> Beeman<D> {
 impl<const D: usize> Integrator<D> for Beeman<D> {
     fn name(&self) -> &'static str {
         "Beeman"
+    }
+
+    fn save(&self, w: &mut Writer) {
+        self.saved.write(w);
+        w.vecs(&self.udot_o);
+        w.vecs(&self.udot_m1);
+        w.f64s(&self.rdot_o);
+        w.f64s(&self.rdot_m1);
+        w.f64(self.ddt_p);
+        w.f64(self.ddt_c);
+    }
+
+    fn load(&mut self, r: &mut Reader, n: usize) -> Result<()> {
+        self.saved.read(r, n)?;
+        self.udot_o = r.vecs("udot_o", Some(n))?;
+        self.udot_m1 = r.vecs("udot_m1", Some(n))?;
+        self.rdot_o = r.f64s("rdot_o", Some(n))?;
+        self.rdot_m1 = r.f64s("rdot_m1", Some(n))?;
+        self.ddt_p = r.f64("ddt_p")?;
+        self.ddt_c = r.f64("ddt_c")?;
+        Ok(())
     }
 
     fn step(&mut self, core: &mut Core<D>, hooks: &mut Hooks<D>, _dt: f64) -> Result<f64> {

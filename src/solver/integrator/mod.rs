@@ -15,6 +15,7 @@ pub use predictor_corrector::PredictorCorrector;
 pub use symplectic::Symplectic;
 pub use verlet::Verlet;
 
+use super::checkpoint::{Reader, Writer};
 use super::hooks::{Hooks, Update};
 use super::step::Core;
 use crate::error::Result;
@@ -27,6 +28,12 @@ pub trait Integrator<const D: usize>: Send {
 
     /// One step of length `dt`; returns the time step of the next step.
     fn step(&mut self, core: &mut Core<D>, hooks: &mut Hooks<D>, dt: f64) -> Result<f64>;
+
+    /// Writes the history into a checkpoint.
+    fn save(&self, w: &mut Writer);
+
+    /// Reads what [`Integrator::save`] wrote, for `n` particles.
+    fn load(&mut self, r: &mut Reader, n: usize) -> Result<()>;
 
     /// With the `step-time` fix: how far a step advances the time, given the dt it was
     /// integrated with (`used`) and the next step's (`next`). SPHysics (and the default)
@@ -78,6 +85,25 @@ impl<const D: usize> Saved<D> {
 pub trait History {
     /// Forgets the velocities of parked particle `a`.
     fn forget(&mut self, a: usize);
+}
+
+impl<const D: usize> Saved<D> {
+    /// Writes the saved state into a checkpoint.
+    pub fn write(&self, w: &mut Writer) {
+        w.vecs(&self.x);
+        w.vecs(&self.v);
+        w.f64s(&self.rho);
+        w.f64s(&self.te);
+    }
+
+    /// Reads what [`Saved::write`] wrote, for `n` particles.
+    pub fn read(&mut self, r: &mut Reader, n: usize) -> Result<()> {
+        self.x = r.vecs("saved x", Some(n))?;
+        self.v = r.vecs("saved v", Some(n))?;
+        self.rho = r.f64s("saved rho", Some(n))?;
+        self.te = r.f64s("saved te", Some(n))?;
+        Ok(())
+    }
 }
 
 impl<const D: usize> History for Saved<D> {

@@ -2,6 +2,7 @@
 
 use super::{evaluate, predictor, Integrator, Saved};
 use crate::error::Result;
+use crate::solver::checkpoint::{Reader, Writer};
 use crate::solver::hooks::{Hooks, Update};
 use crate::solver::step::Core;
 
@@ -75,6 +76,19 @@ impl<const D: usize> Integrator<D> for Symplectic<D> {
             next_dt = self.ddt_p.min(self.ddt_c);
         }
         Ok(next_dt)
+    }
+
+    fn save(&self, w: &mut Writer) {
+        self.saved.write(w);
+        w.f64(self.ddt_p);
+        w.f64(self.ddt_c);
+    }
+
+    fn load(&mut self, r: &mut Reader, n: usize) -> Result<()> {
+        self.saved.read(r, n)?;
+        self.ddt_p = r.f64("ddt_p")?;
+        self.ddt_c = r.f64("ddt_c")?;
+        Ok(())
     }
 
     fn step_time(&self, used: f32, _next: f32) -> f32 {

@@ -2,6 +2,7 @@
 
 use super::{evaluate, History, Integrator};
 use crate::error::Result;
+use crate::solver::checkpoint::{Reader, Writer};
 use crate::solver::hooks::{Hooks, Update};
 use crate::solver::step::Core;
 use nalgebra::SVector;
@@ -52,6 +53,28 @@ impl<const D: usize> History for Verlet<D> {
 impl<const D: usize> Integrator<D> for Verlet<D> {
     fn name(&self) -> &'static str {
         "Verlet"
+    }
+
+    fn save(&self, w: &mut Writer) {
+        w.vecs(&self.x_o);
+        w.vecs(&self.v_o);
+        w.vecs(&self.v_m1);
+        for a in [&self.rho_o, &self.rho_m1, &self.te_o, &self.te_m1] {
+            w.f64s(a);
+        }
+        w.i64(self.count);
+    }
+
+    fn load(&mut self, r: &mut Reader, n: usize) -> Result<()> {
+        self.x_o = r.vecs("x_o", Some(n))?;
+        self.v_o = r.vecs("v_o", Some(n))?;
+        self.v_m1 = r.vecs("v_m1", Some(n))?;
+        self.rho_o = r.f64s("rho_o", Some(n))?;
+        self.rho_m1 = r.f64s("rho_m1", Some(n))?;
+        self.te_o = r.f64s("te_o", Some(n))?;
+        self.te_m1 = r.f64s("te_m1", Some(n))?;
+        self.count = r.i64("Verlet counter")?;
+        Ok(())
     }
 
     fn step(&mut self, core: &mut Core<D>, hooks: &mut Hooks<D>, dt: f64) -> Result<f64> {

@@ -10,6 +10,7 @@ use crate::io::energy::Energy;
 use crate::io::restart::Restart;
 use crate::io::vort::Vort;
 use crate::io::Dim;
+use crate::solver::checkpoint::{Reader, Writer};
 use std::fs::File;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -19,6 +20,44 @@ pub struct LegacyFiles {
     dir: PathBuf,
     dt: File,
     energy: File,
+    /// A resumed run: its first ENERGY row is already in the file.
+    resumed: bool,
+}
+
+/// How a run's DT and ENERGY files start.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    /// A new run: DT with its header, ENERGY empty.
+    New,
+    /// SPHysics' restart from a PART frame at time `t` (RESTART, modes 1 and 3): the rows up
+    /// to `t` are kept, and the run appends from there, so no row is lost, repeated or out of
+    /// order.
+    Restart(f32),
+    /// An exact resume: the files are cut back to their lengths in the checkpoint
+    /// ([`Observer::load`]) and appended to.
+    Resume,
+}
+
+/// The rows of a table file (after `header` lines) whose first value is a time `keep` accepts,
+/// written back whole; a row that does not start with a number is kept.
+fn keep_rows(path: &Path, header: usize, mut keep: impl FnMut(f64) -> bool) -> Result<()> {
+    let Ok(text) = std::fs::read_to_string(path) else {
+        return Ok(());
+    };
+    let mut out = String::with_capacity(text.len());
+    for (k, line) in text.split_inclusive('\n').enumerate() {
+        let t = line
+            .split_whitespace()
+            .next()
+            .and_then(|v| v.parse::<f64>().ok());
+        if k < header || t.is_none_or(&mut keep) {
+            out.push_str(line);
+        }
+    }
+    if out.len() != text.len() {
+        crate::io::write_whole(path, out)?;
+    }
+    Ok(())
 }
 
 /// Opens `path` for writing: appended to when `append`, else truncated.
@@ -37,18 +76,36 @@ fn write(f: &mut File, path: &Path, text: &str) -> Result<()> {
 }
 
 impl LegacyFiles {
-    /// Opens DT (appended to on a restart in modes 1 and 3, `append`; otherwise new, with its
-    /// header) and ENERGY (new) in `dir`.
-    pub fn open(dir: &Path, append: bool) -> Result<Self> {
-        let mut dt = open(&dir.join("DT"), append)?;
-        let energy = open(&dir.join("ENERGY"), false)?;
+    /// Opens DT and ENERGY in `dir` as the run's `start` asks.
+    pub fn open(dir: &Path, start: Start) -> Result<Self> {
+        let (dt_path, energy_path) = (dir.join("DT"), dir.join("ENERGY"));
+        if let Start::Restart(t) = start {
+            // A DT row is written at each PART: the restart frame's own row stays, and only it
+            // (an EPART row of the earlier run can share its time). ENERGY gets the restart's
+            // first row at t, so the older rows from t on go.
+            let t = f64::from(t);
+            let slack = 1e-7 * t.abs();
+            let mut at_t = 0;
+            keep_rows(&dt_path, 1, |r| {
+                if (r - t).abs() <= slack {
+                    at_t += 1;
+                    return at_t == 1;
+                }
+                r < t
+            })?;
+            keep_rows(&energy_path, 0, |r| r < t - slack)?;
+        }
+        let append = start != Start::New;
+        let mut dt = open(&dt_path, append)?;
+        let energy = open(&energy_path, append)?;
         if !append {
-            write(&mut dt, &dir.join("DT"), &format!("{HEADER}\n"))?;
+            write(&mut dt, &dt_path, &format!("{HEADER}\n"))?;
         }
         Ok(Self {
             dir: dir.to_path_buf(),
             dt,
             energy,
+            resumed: start == Start::Resume,
         })
     }
 
@@ -77,13 +134,51 @@ impl LegacyFiles {
     /// Floating_Bodies.RESTART (no bodies: two zero counts).
     fn floating_restart(&self) -> Result<()> {
         let p = self.dir.join("Floating_Bodies.RESTART");
-        std::fs::write(&p, "           0\n           0\n").map_err(|e| Error::io(&p, e))
+        crate::io::write_whole(&p, "           0\n           0\n")
     }
+}
+
+/// The length of an open file.
+fn length(f: &File, path: &Path) -> Result<u64> {
+    f.metadata()
+        .map(|m| m.len())
+        .map_err(|e| Error::io(path, e))
 }
 
 impl<const D: usize> Observer<D> for LegacyFiles {
     fn started(&mut self, run: &RunView<D>) -> Result<()> {
+        if self.resumed {
+            return Ok(());
+        }
         self.energy_row(run)
+    }
+
+    fn state_name(&self) -> Option<&'static str> {
+        Some("legacy files")
+    }
+
+    fn save(&self, w: &mut Writer) -> Result<()> {
+        w.u64(length(&self.dt, &self.dir.join("DT"))?);
+        w.u64(length(&self.energy, &self.dir.join("ENERGY"))?);
+        Ok(())
+    }
+
+    fn load(&mut self, r: &mut Reader) -> Result<()> {
+        for (f, name) in [(&self.dt, "DT"), (&self.energy, "ENERGY")] {
+            let len = r.u64(name)?;
+            let path = self.dir.join(name);
+            if length(f, &path)? < len {
+                return Err(Error::Inconsistent {
+                    location: crate::Location::new(&path, 0),
+                    message: format!(
+                        "shorter than when the checkpoint was written ({len} bytes): the run \
+                         folder is not the checkpoint's"
+                    ),
+                });
+            }
+            f.set_len(len).map_err(|e| Error::io(&path, e))?;
+        }
+        Ok(())
     }
 
     fn part(&mut self, run: &RunView<D>, frame: &Frame) -> Result<()> {

@@ -8,6 +8,7 @@
 pub mod legacy;
 pub mod vtu;
 
+use super::checkpoint::{Reader, Writer};
 use super::clock::Clock;
 use super::config::RunConfig;
 use super::step::Core;
@@ -60,6 +61,18 @@ pub trait Observer<const D: usize> {
     /// The end of the run: `frame` is EPART when the run reached tmax, `None` when it stopped
     /// at a step limit.
     fn finished(&mut self, _run: &RunView<D>, _frame: Option<&Frame>) -> Result<()> {
+        Ok(())
+    }
+    /// The name of the observer's state in a checkpoint (`None`: it keeps none).
+    fn state_name(&self) -> Option<&'static str> {
+        None
+    }
+    /// Writes the observer's state (its files' lengths, running sums) into a checkpoint.
+    fn save(&self, _w: &mut Writer) -> Result<()> {
+        Ok(())
+    }
+    /// Reads what `save` wrote and puts its files back to their lengths then.
+    fn load(&mut self, _r: &mut Reader) -> Result<()> {
         Ok(())
     }
 }

@@ -6,6 +6,7 @@ use super::{Frame, Observer, RunView};
 use crate::error::Result;
 use crate::io::kinds::Kinds;
 use crate::io::vtu::{write_pvd, write_vtu};
+use crate::solver::checkpoint::{Reader, Writer};
 use std::path::PathBuf;
 
 /// The ParaView files of a run.
@@ -40,6 +41,27 @@ impl VtuFiles {
 }
 
 impl<const D: usize> Observer<D> for VtuFiles {
+    fn state_name(&self) -> Option<&'static str> {
+        Some("ParaView collection")
+    }
+
+    fn save(&self, w: &mut Writer) -> Result<()> {
+        w.usize(self.entries.len());
+        for (t, f) in &self.entries {
+            w.f64(*t);
+            w.str(f);
+        }
+        Ok(())
+    }
+
+    fn load(&mut self, r: &mut Reader) -> Result<()> {
+        let n = r.usize("frames")?;
+        self.entries = (0..n)
+            .map(|_| Ok((r.f64("time")?, r.str("file")?)))
+            .collect::<Result<_>>()?;
+        Ok(())
+    }
+
     fn part(&mut self, run: &RunView<D>, frame: &Frame) -> Result<()> {
         self.frame(run.clock.now(), frame, true)
     }
