@@ -162,19 +162,29 @@ pub fn build<const D: usize>(
             }
         }
     }
+    // A runaway particle (the grid follows the fluid upward, as SPHysics' Z+ extension) must
+    // not make the grid unbounded: cap the cell count; particles beyond the last cell share
+    // it, which keeps every pair (distances are still tested), only slower.
+    const MAX_CELLS: usize = 1 << 22;
+    // Cells along an axis of `extent`, within 1..=MAX_CELLS whatever the extent (an extent
+    // of 1e300 must not overflow the count).
+    let cells_along = |extent: f64, extra: usize| -> usize {
+        let c = (extent / cell).floor();
+        if c.is_finite() && c >= 0.0 && c < MAX_CELLS as f64 {
+            (c as usize + extra).max(1)
+        } else {
+            MAX_CELLS
+        }
+    };
     let mut ncell = [1usize; D];
     for k in 0..D {
         if per.length[k] > 0.0 {
             lo[k] = per.min[k];
-            ncell[k] = ((per.length[k] / cell) as usize).max(1);
+            ncell[k] = cells_along(per.length[k], 0);
         } else if hi[k] >= lo[k] {
-            ncell[k] = ((hi[k] - lo[k]) / cell) as usize + 1;
+            ncell[k] = cells_along(hi[k] - lo[k], 1);
         }
     }
-    // A runaway particle (the grid follows the fluid upward, as SPHysics' Z+ extension) must
-    // not make the grid unbounded: cap the cell count; particles beyond the last cell share
-    // it, which keeps every pair (distances are still tested), only slower.
-    const MAX_CELLS: usize = 1 << 26;
     while ncell.iter().product::<usize>() > MAX_CELLS {
         let k = (0..D).max_by_key(|&k| ncell[k]).expect("D > 0");
         ncell[k] = ncell[k].div_ceil(2);
@@ -224,42 +234,40 @@ pub fn build<const D: usize>(
             fill[c] += 1;
         }
     }
-    // The (up to 3^D, distinct, ascending) cells around each cell, computed once.
+    // The (up to 3^D, distinct, ascending) cells around cell `l`, for the cells that hold a
+    // particle only (a grid stretched by a runaway particle is mostly empty).
     let stencil = 3usize.pow(D as u32);
-    let around: Vec<Vec<usize>> = (0..total)
-        .map(|l| {
-            let mut c0 = [0usize; D];
-            let mut t = l;
+    let around = |l: usize, out: &mut Vec<usize>| {
+        out.clear();
+        let mut c0 = [0usize; D];
+        let mut t = l;
+        for k in 0..D {
+            c0[k] = t % ncell[k];
+            t /= ncell[k];
+        }
+        for s in 0..stencil {
+            let mut c = [0usize; D];
+            let mut t = s;
+            let mut ok = true;
             for k in 0..D {
-                c0[k] = t % ncell[k];
-                t /= ncell[k];
-            }
-            let mut out = Vec::with_capacity(stencil);
-            for s in 0..stencil {
-                let mut c = [0usize; D];
-                let mut t = s;
-                let mut ok = true;
-                for k in 0..D {
-                    let off = (t % 3) as i64 - 1;
-                    t /= 3;
-                    let mut v = c0[k] as i64 + off;
-                    if per.length[k] > 0.0 {
-                        v = v.rem_euclid(ncell[k] as i64);
-                    } else if v < 0 || v >= ncell[k] as i64 {
-                        ok = false;
-                        break;
-                    }
-                    c[k] = v as usize;
+                let off = (t % 3) as i64 - 1;
+                t /= 3;
+                let mut v = c0[k] as i64 + off;
+                if per.length[k] > 0.0 {
+                    v = v.rem_euclid(ncell[k] as i64);
+                } else if v < 0 || v >= ncell[k] as i64 {
+                    ok = false;
+                    break;
                 }
-                if ok {
-                    out.push(linear(&c));
-                }
+                c[k] = v as usize;
             }
-            out.sort_unstable();
-            out.dedup();
-            out
-        })
-        .collect();
+            if ok {
+                out.push(linear(&c));
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+    };
     let h2 = radius * radius;
     let periodic = per.length.iter().any(|&l| l > 0.0);
     const CHUNK: usize = 512;
@@ -270,11 +278,17 @@ pub fn build<const D: usize>(
             let a1 = (a0 + CHUNK).min(n);
             let mut list = Vec::with_capacity((a1 - a0) * 48);
             let mut lens = Vec::with_capacity(a1 - a0);
+            let mut near = Vec::with_capacity(stencil);
+            let mut near_of = usize::MAX;
             for a in a0..a1 {
                 let before = list.len();
                 if active[a] {
                     let xa = x[a];
-                    for &l in &around[cells[a]] {
+                    if cells[a] != near_of {
+                        around(cells[a], &mut near);
+                        near_of = cells[a];
+                    }
+                    for &l in &near {
                         for &b in &sorted[count[l]..count[l + 1]] {
                             let bu = b as usize;
                             if bu == a || (a < nb && bu < nb) {

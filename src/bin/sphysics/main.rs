@@ -7,6 +7,7 @@ mod compat;
 mod convert;
 mod demo;
 mod diff;
+mod fuzz;
 mod gen;
 mod info;
 mod probe;
@@ -87,6 +88,11 @@ enum Command {
     /// Convert a particle file (IPART / PART_nnnn / DETPART_nnnn / EPART) between the legacy
     /// text format and the binary (Fortran unformatted sequential) variant.
     Convert(convert::Args),
+    /// Fuzz the readers and the solver's start: seeded, structured mutations of real Case,
+    /// INDAT, IPART, PART, RESTART, DT and ENERGY files, each read (and the run inputs run for
+    /// three steps); counts panics, hangs and errors without a location. Exit status 3 when
+    /// there is any.
+    Fuzz(fuzz::Args),
 }
 
 fn dispatch(command: Command) -> sphysics::Result<i32> {
@@ -104,6 +110,7 @@ fn dispatch(command: Command) -> sphysics::Result<i32> {
         Command::Stats(a) => stats::run(a),
         Command::Tradeoff(a) => tradeoff::run(a),
         Command::Convert(a) => convert::run(a),
+        Command::Fuzz(a) => fuzz::run(a),
     }
 }
 
