@@ -9,24 +9,12 @@ use sphysics::solver::run::{run, Fixes, RunOptions};
 use std::path::PathBuf;
 
 fn case1_early(tag: &str) -> PathBuf {
-    let f = common::fixtures().join("sphysics2d/Case1/case/Case1_early.txt");
-    common::generate_into(&f, sphysics::io::Dim::Two, &format!("restart_{tag}")).1
+    common::case1_early(&format!("restart_{tag}"))
 }
 
 /// Generates case 1 early, edits its INDAT, runs it and returns the error the run must give.
 fn run_error_after(tag: &str, edit: impl Fn(&mut Indat)) -> String {
-    let dir = case1_early(tag);
-    let mut d = Indat::read(&dir.join("INDAT")).unwrap();
-    edit(&mut d);
-    d.write(&dir.join("INDAT")).unwrap();
-    let e = run(&RunOptions {
-        dir: dir.clone(),
-        ..Default::default()
-    })
-    .unwrap_err()
-    .to_string();
-    let _ = std::fs::remove_dir_all(&dir);
-    e
+    common::indat_run_error(&format!("restart_{tag}"), edit).0
 }
 
 #[test]

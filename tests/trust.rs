@@ -12,24 +12,13 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn case1_early(tag: &str) -> PathBuf {
-    let f = common::fixtures().join("sphysics2d/Case1/case/Case1_early.txt");
-    common::generate_into(&f, sphysics::io::Dim::Two, &format!("trust_{tag}")).1
+    common::case1_early(&format!("trust_{tag}"))
 }
 
-/// The error of running case 1 early with `edit` applied to its INDAT.
+/// The error of running case 1 early with `edit` applied to its INDAT (before any step).
 fn indat_error(tag: &str, edit: impl Fn(&mut Indat)) -> String {
-    let dir = case1_early(tag);
-    let mut d = Indat::read(&dir.join("INDAT")).unwrap();
-    edit(&mut d);
-    d.write(&dir.join("INDAT")).unwrap();
-    let e = run(&RunOptions {
-        dir: dir.clone(),
-        ..Default::default()
-    })
-    .unwrap_err()
-    .to_string();
-    assert!(!dir.join("PART_0001").exists(), "{tag}: a step was taken");
-    let _ = std::fs::remove_dir_all(&dir);
+    let (e, stepped) = common::indat_run_error(&format!("trust_{tag}"), edit);
+    assert!(!stepped, "{tag}: a step was taken");
     e
 }
 
@@ -107,12 +96,7 @@ fn ipart_error(tag: &str, edit: impl Fn(&mut Particles)) -> String {
     let mut p = Particles::read(&dir.join("IPART"), None).unwrap();
     edit(&mut p);
     p.write(&dir.join("IPART")).unwrap();
-    let e = run(&RunOptions {
-        dir: dir.clone(),
-        ..Default::default()
-    })
-    .unwrap_err()
-    .to_string();
+    let e = common::run_error(&dir);
     // info reports the same rows as findings.
     let s = sphysics::app::info::summarize(&dir).unwrap();
     assert!(
@@ -166,12 +150,7 @@ fn a_restart_record_that_would_hang_is_refused() {
     let mut d = Indat::read(&dir.join("INDAT")).unwrap();
     d.i_restart_run = 1;
     d.write(&dir.join("INDAT")).unwrap();
-    let e = run(&RunOptions {
-        dir: dir.clone(),
-        ..Default::default()
-    })
-    .unwrap_err()
-    .to_string();
+    let e = common::run_error(&dir);
     assert!(
         e.contains("RESTART:1: time: expected a finite time ≥ 0, found NaN"),
         "{e}"

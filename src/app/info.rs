@@ -146,9 +146,15 @@ pub fn summarize_all(paths: &[PathBuf]) -> Result<Summary> {
     }
     s.dim = s.indat.as_ref().map(Indat::dim);
     let mut unfit = Vec::new();
-    // Coincident particles only in IPART: a run parks every lost particle at one place.
+    // Coincident particles only in IPART (a run parks every lost particle at one place), and
+    // only fluid ones, as the run refuses them (docs/solver/health.md §1).
+    let fluid_from = s.indat.as_ref().map_or(0, |d| d.nb.max(0) as usize);
     let mut note = |name: &str, t: &Particles| {
-        let rows = if name == "IPART" { 0..t.len() } else { 0..0 };
+        let rows = if name == "IPART" {
+            fluid_from..t.len()
+        } else {
+            0..0
+        };
         for problem in t.problems(3, Some(rows)) {
             unfit.push(format!("{name}: {problem}"));
         }

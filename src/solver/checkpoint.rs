@@ -287,7 +287,10 @@ mod tests {
         let v = r.f64s("c", Some(3)).unwrap();
         assert_eq!(v[1].to_bits(), (-0.0f64).to_bits());
         assert_eq!(r.vecs::<2>("d", None).unwrap()[0][1], 2.0);
-        assert_eq!(r.mats::<2>("e", None).unwrap()[0][(0, 1)], 3.0);
+        assert_eq!(
+            r.mats::<2>("e", None).unwrap()[0],
+            SMatrix::<f64, 2, 2>::new(1.0, 2.0, 3.0, 4.0)
+        );
         assert_eq!(r.str("f").unwrap(), "PC");
         assert_eq!(r.usizes("g").unwrap(), [3, 4]);
         assert!(r.bool("h").unwrap());

@@ -204,13 +204,14 @@ pub fn cause<const D: usize>(core: &Core<D>, dt: f32) -> String {
         );
     }
     if cfg.variable_dt && cfg.cfl > 0.5 {
-        return format!("the CFL number is too large ({} > 0.5)", cfg.cfl);
+        // INDAT holds it in REAL(4): shown as written there (1.2, not 1.2000000476837158).
+        return format!("the CFL number is too large ({} > 0.5)", cfg.cfl as f32);
     }
     let (dt1, dt2) = core.dt_limits();
     let limit = 0.5 * dt1.min(dt2);
     if !cfg.variable_dt && f64::from(dt) > limit {
         return format!(
-            "the fixed time step {dt:e} s is above the stability limit (about {limit:e} s: \
+            "the fixed time step {dt:e} s is above the stability limit (about {limit:.3e} s: \
              0.5 min(√(h/|a|), h/(c + h visc)))"
         );
     }

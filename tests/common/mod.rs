@@ -68,6 +68,38 @@ pub fn generate_into(
     (g, dir)
 }
 
+/// The fixture case 1 early, generated into a fresh temporary folder named after `tag`.
+pub fn case1_early(tag: &str) -> PathBuf {
+    let f = fixtures().join("sphysics2d/Case1/case/Case1_early.txt");
+    generate_into(&f, sphysics::io::Dim::Two, tag).1
+}
+
+/// The error a run of `dir` with default options must end in.
+pub fn run_error(dir: &Path) -> String {
+    sphysics::solver::run::run(&sphysics::solver::run::RunOptions {
+        dir: dir.to_path_buf(),
+        ..Default::default()
+    })
+    .expect_err("the run must fail")
+    .to_string()
+}
+
+/// Case 1 early with `edit` applied to its INDAT: the run's error, and whether it took a step
+/// (wrote PART_0001) before failing. The folder is removed.
+pub fn indat_run_error(
+    tag: &str,
+    edit: impl Fn(&mut sphysics::io::indat::Indat),
+) -> (String, bool) {
+    let dir = case1_early(tag);
+    let mut d = sphysics::io::indat::Indat::read(&dir.join("INDAT")).unwrap();
+    edit(&mut d);
+    d.write(&dir.join("INDAT")).unwrap();
+    let e = run_error(&dir);
+    let stepped = dir.join("PART_0001").exists();
+    let _ = std::fs::remove_dir_all(&dir);
+    (e, stepped)
+}
+
 /// The fluid front: the 99.5th percentile of `xs`.
 pub fn front(xs: &[f64]) -> f64 {
     let mut v = xs.to_vec();
