@@ -12,6 +12,7 @@ mod gen;
 mod info;
 mod probe;
 mod run;
+mod stability;
 mod stats;
 mod tradeoff;
 mod vtu;
@@ -93,6 +94,11 @@ enum Command {
     /// three steps); counts panics, hangs and errors without a location. Exit status 3 when
     /// there is any.
     Fuzz(fuzz::Args),
+    /// Stability at the extremes: case 1, a tank at rest and 3D case 5 with one setting pushed
+    /// each (coefficient of sound, CFL number, fixed time step, spacing, viscosity, kernel,
+    /// integrator; the tank's coefficient × CFL map; a long run of the tank), with what the
+    /// health check said and the accuracy kept; writes a Markdown report and the map (SVG).
+    Stability(stability::Args),
 }
 
 fn dispatch(command: Command) -> sphysics::Result<i32> {
@@ -111,6 +117,7 @@ fn dispatch(command: Command) -> sphysics::Result<i32> {
         Command::Tradeoff(a) => tradeoff::run(a),
         Command::Convert(a) => convert::run(a),
         Command::Fuzz(a) => fuzz::run(a),
+        Command::Stability(a) => stability::run(a),
     }
 }
 
