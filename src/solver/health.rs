@@ -53,6 +53,14 @@ fn kind<const D: usize>(core: &Core<D>, a: usize) -> &'static str {
     }
 }
 
+/// A vector's components as "x, z" (2D) or "x, y, z" (3D).
+fn components<const D: usize>(v: &nalgebra::SVector<f64, D>) -> String {
+    v.iter()
+        .map(|c| c.to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// Checks the state after step `itime`, of time step `dt`, that moved the time from `before`
 /// to `after` (as the run keeps it: REAL(4) unless `time-f64`). Beeman's first step has
 /// dt = 0 by design (docs/solver/integrators.md §5): its time checks start at the second.
@@ -67,23 +75,9 @@ pub fn check<const D: usize>(
     let s = &core.s;
     for a in 0..s.len() {
         let field = if !s.x[a].iter().all(|c| c.is_finite()) {
-            Some((
-                "position",
-                s.x[a]
-                    .iter()
-                    .map(|c| format!("{c}"))
-                    .collect::<Vec<_>>()
-                    .join(", "),
-            ))
+            Some(("position", components(&s.x[a])))
         } else if !s.v[a].iter().all(|c| c.is_finite()) {
-            Some((
-                "velocity",
-                s.v[a]
-                    .iter()
-                    .map(|c| format!("{c}"))
-                    .collect::<Vec<_>>()
-                    .join(", "),
-            ))
+            Some(("velocity", components(&s.v[a])))
         } else if !s.rho[a].is_finite() {
             Some(("density", s.rho[a].to_string()))
         } else if !s.p[a].is_finite() {
