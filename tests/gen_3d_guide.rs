@@ -124,7 +124,8 @@ fn guide_3d_cases_generate_with_the_expected_counts() {
     check_fluid(&c, &g);
 
     // Case 4 (3D): beach with a left wall and the sliding wedge (its particles: the seaward
-    // face and the top, on the wedge's own spacing, over the block width).
+    // face and the top, on the wedge's own spacing, over the block width; with repulsive
+    // walls the top starts on the face's top edge, which therefore exists twice).
     let (c, g) = generate("Case4_3D.txt");
     let tb = tan_r4(26.565051);
     let walls = beach_walls(8.5, 2.7, 3.0, 0.15, 2.25, tb, true, true);
@@ -135,7 +136,7 @@ fn guide_3d_cases_generate_with_the_expected_counts() {
     let x_face = ((xs / dw) as i64 + 1) as f64 * dw;
     let z_top = ((top / dw) as i64 + 1) as f64 * dw;
     let face = nint(z_top / dw) - (((x_face - x0) * tb / dw) as i64 + 1) + 1;
-    let top_n = ((x0 + z_top / tb - x_face) / dw) as i64;
+    let top_n = ((x0 + z_top / tb - x_face) / dw) as i64 + 1;
     let wedge = (face + top_n) * (nint(0.61 / dw) + 1);
     println!(
         "Case4_3D: np {} nb {} nbf {}",

@@ -345,6 +345,12 @@ pub(crate) fn trapezoid(b: &mut Builder, c: &Consts, t: &Trapezoid) {
 /// and whose top is `top` above the still-water level. Particles on its vertical (seaward)
 /// face at x = (int(xs/dxW) + 1)·dxW and on its top at z = (int(top/dzW) + 1)·dzW, on the
 /// wedge's own spacing; DBC adds a second layer half a spacing inside the block.
+///
+/// The corner (x_face, z_top) ends the face. With repulsive walls the top is a run of its own
+/// that starts at that corner too, so the corner exists twice, once per face with its own
+/// normal, as at every corner of SPHysicsgen's repulsive walls (BOX walls and bottom, beach
+/// slope and right wall, trapezoid faces, floating squares); with DBC a corner belongs to one
+/// face only (as the BOX bottom's i = 1..N−1), so the top starts one spacing further on.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Wedge {
     /// Seaward face x (snapped).
@@ -355,6 +361,16 @@ pub(crate) struct Wedge {
     pub x_end: f64,
     /// Seaward face x before snapping.
     pub xs: f64,
+}
+
+/// The first top-face point of the wedge, in spacings from the vertical face: 0 (the shared
+/// corner, repeated) with repulsive walls, 1 with DBC (see [`Wedge`]).
+pub(crate) fn wedge_top_first(bc: i32) -> i64 {
+    if bc == 1 {
+        0
+    } else {
+        1
+    }
 }
 
 /// Places the wedge's particles and returns its extent (for the fill exclusion).
@@ -381,7 +397,7 @@ pub(crate) fn wedge(
     let k1 = nint(z_top / dzw);
     let face: Vec<[f64; 3]> = (k0..=k1).map(|k| [x_face, 0.0, k as f64 * dzw]).collect();
     let n_top = ((x_end - x_face) / dxw) as i64;
-    let top_pts: Vec<[f64; 3]> = (1..=n_top)
+    let top_pts: Vec<[f64; 3]> = (wedge_top_first(c.bc)..=n_top)
         .map(|i| [x_face + i as f64 * dxw, 0.0, z_top])
         .collect();
     if c.bc == 1 {
@@ -407,5 +423,110 @@ pub(crate) fn wedge(
         z_top,
         x_end,
         xs,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::parse::ParseOptions;
+    use crate::case::Case;
+
+    fn case4() -> Case {
+        let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("legacy_inputs/Case4.txt");
+        let opts = ParseOptions {
+            dim: Dim::Two,
+            ..Default::default()
+        };
+        Case::read(&p, &opts).unwrap()
+    }
+
+    fn close(a: [f64; 2], b: [f64; 2]) -> bool {
+        (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9
+    }
+
+    /// Test case 4 (repulsive walls, dx = 0.05, flat part 2.25, tan β = 0.5, SWL 3.0, top 0.3
+    /// above it, H = 0.455, dxW = dzW = 0.04), from the formulas of docs/generator.md §6.6:
+    /// the slope starts at (int(2.25/0.05) + 1)·0.05 = 2.30, so xs = 2.30 + (3.3 − 0.455)/0.5
+    /// = 7.99; the face is at x = (int(7.99/0.04) + 1)·0.04 = 8.00 and the top at
+    /// z = (int(3.3/0.04) + 1)·0.04 = 3.32. The face runs from the first level above the bed
+    /// there ((int(2.85/0.04) + 1)·0.04 = 2.88) to the top, k = 72..=83 (12 particles); the top
+    /// runs from the corner to the last point before the slope (x_end = 2.30 + 3.32/0.5 = 8.94),
+    /// i = 0..=23 (24 particles), so the corner (8.00, 3.32) is there twice: index nbf + 12
+    /// (end of the face, normal −x) and nbf + 13 (start of the top, normal +z).
+    #[test]
+    fn case4_wedge_has_the_corner_on_both_faces() {
+        let g = crate::gen::generate(&case4()).unwrap();
+        let (nbf, nb) = (g.indat.nbf as usize, g.indat.nb as usize);
+        assert_eq!((g.indat.np, nb, nbf), (6608, 317, 281));
+        assert_eq!(g.floating.nbfm, 317);
+        let t = &g.particles;
+        let at = |i: usize| [t.x[i - 1], t.z[i - 1]];
+        let mut want = Vec::new();
+        for k in 72..=83 {
+            want.push([8.0, k as f64 * 0.04]);
+        }
+        for i in 0..=23 {
+            want.push([8.0 + i as f64 * 0.04, 3.32]);
+        }
+        assert_eq!(nb - nbf, want.len());
+        for (q, w) in want.iter().enumerate() {
+            let i = nbf + 1 + q;
+            assert!(close(at(i), *w), "particle {i}: {:?} vs {w:?}", at(i));
+        }
+        assert!(close(at(nbf + 12), [8.0, 3.32]) && close(at(nbf + 13), [8.0, 3.32]));
+        let wp = g.wedge_positions.as_ref().unwrap();
+        assert_eq!(wp.x.len(), 36);
+        // Pointers: two runs, each ending on itself; the moving range nbf+1..nb starts and
+        // ends on a self-pointer.
+        let n = g.normals.as_ref().unwrap();
+        let ptr = |i: usize| [n.pointers[4 * (i - 1) + 2], n.pointers[4 * (i - 1) + 3]];
+        let nrm = |i: usize| [n.vectors[2 * (i - 1)], n.vectors[2 * (i - 1) + 1]];
+        for i in nbf + 1..=nb {
+            let i = i as i64;
+            let (lo, hi) = if i <= nbf as i64 + 12 {
+                (nbf as i64 + 1, nbf as i64 + 12)
+            } else {
+                (nbf as i64 + 13, nb as i64)
+            };
+            assert_eq!(
+                ptr(i as usize),
+                [(i - 1).max(lo), (i + 1).min(hi)],
+                "pointers of {i}"
+            );
+        }
+        assert!(close(nrm(nbf + 12), [-1.0, 0.0]), "{:?}", nrm(nbf + 12));
+        assert!(close(nrm(nbf + 13), [0.0, 1.0]), "{:?}", nrm(nbf + 13));
+    }
+
+    /// With DBC the wedge's corner stays on the face only: its inner layer (the first points
+    /// placed) holds no point twice.
+    #[test]
+    fn dbc_wedge_corner_is_not_repeated() {
+        let case = case4();
+        let mut c = Consts::of(&case).unwrap();
+        c.bc = 2;
+        let mut b = Builder::default();
+        let bed = 2.3;
+        let w = wedge(
+            &mut b,
+            &c,
+            3.0,
+            0.3,
+            [0.91, 0.455, 0.61],
+            [0.04, 0.0, 0.04],
+            bed,
+            0.5,
+        );
+        assert!(close([w.x_face, w.z_top], [8.0, 3.32]));
+        let inner = 12 + 23;
+        for i in 0..inner {
+            for j in 0..i {
+                let (a, q) = (b.pos[i], b.pos[j]);
+                assert!(!close([a[0], a[2]], [q[0], q[2]]), "{i} and {j} coincide");
+            }
+        }
+        assert!(close([b.pos[11][0], b.pos[11][2]], [8.0, 3.32]));
+        assert!(close([b.pos[12][0], b.pos[12][2]], [8.04, 3.32]));
     }
 }

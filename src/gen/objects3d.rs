@@ -118,7 +118,8 @@ pub(crate) fn floating_box(
 }
 
 /// The 3D sliding wedge: the 2D wedge's face and top swept over the block width, centred in
-/// y (inferred).
+/// y (inferred). Each is a plane whose pointers give the 2D normals: −x on the face, +z on
+/// the top.
 pub(crate) fn wedge(
     bld: &mut Builder,
     c: &Consts,
@@ -134,16 +135,71 @@ pub(crate) fn wedge(
     let z_slope = (w2.x_face - bed.x_start) * bed.tan_beta;
     let k0 = (z_slope / dzw) as i64 + 1;
     let k1 = nint(w2.z_top / dzw);
-    plane(bld, k1 - k0 + 1, nj, false, &|a, b| {
+    // The face: n = −x, into the fluid as in 2D (t along z, s along y, like the right wall).
+    plane(bld, k1 - k0 + 1, nj, true, &|a, b| {
         [w2.x_face, y0 + b as f64 * dyw, (a + k0) as f64 * dzw]
     });
+    // As in 2D, the repulsive top plane starts on the edge the face plane ends on (the edge
+    // exists twice, once per plane, like every edge of the 3D repulsive walls).
     let n_top = ((w2.x_end - w2.x_face) / dxw) as i64;
-    plane(bld, n_top, nj, true, &|a, b| {
+    let i0 = super::objects::wedge_top_first(c.bc);
+    plane(bld, n_top - i0 + 1, nj, true, &|a, b| {
         [
-            w2.x_face + (a + 1) as f64 * dxw,
+            w2.x_face + (a + i0) as f64 * dxw,
             y0 + b as f64 * dyw,
             w2.z_top,
         ]
     });
-    let _ = c;
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::case::parse::ParseOptions;
+    use crate::case::Case;
+    use crate::io::Dim;
+
+    /// The guide's 3D test case 4 (repulsive walls, wedge spacing 0.04, width 0.61 → 16 rows
+    /// in y): the face plane at x = 7.12 from z = 2.36 to the top z = 2.84 (13 levels) with
+    /// n = −x, then the top plane from the face's top edge (x = 7.12, repeated) to x = 8.08
+    /// (25 columns) with n = +z.
+    #[test]
+    fn case4_3d_wedge_planes() {
+        let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("legacy_inputs/Case4_3D.txt");
+        let opts = ParseOptions {
+            dim: Dim::Three,
+            ..Default::default()
+        };
+        let g = crate::gen::generate(&Case::read(&p, &opts).unwrap()).unwrap();
+        let (nbf, nb) = (g.indat.nbf as usize, g.indat.nb as usize);
+        assert_eq!(nb - nbf, (13 + 25) * 16);
+        let n = g.normals.as_ref().unwrap();
+        let t = &g.particles;
+        let normal = |i: usize| [n.vectors[9 * i], n.vectors[9 * i + 1], n.vectors[9 * i + 2]];
+        let close = |a: [f64; 3], b: [f64; 3]| (0..3).all(|k| (a[k] - b[k]).abs() < 1e-6);
+        for q in 0..nb - nbf {
+            let i = nbf + q;
+            let (face, want) = if q < 13 * 16 {
+                (true, [-1.0, 0.0, 0.0])
+            } else {
+                (false, [0.0, 0.0, 1.0])
+            };
+            assert!(
+                close(normal(i), want),
+                "particle {}: {:?}",
+                i + 1,
+                normal(i)
+            );
+            if face {
+                assert!((t.x[i] - 7.12).abs() < 1e-9);
+            } else {
+                assert!((t.z[i] - 2.84).abs() < 1e-9);
+            }
+        }
+        // The first top column is the face's top edge again.
+        for j in 0..16 {
+            let (a, b) = (nbf + 12 * 16 + j, nbf + 13 * 16 + j);
+            assert!((t.x[a] - t.x[b]).abs() < 1e-12 && (t.z[a] - t.z[b]).abs() < 1e-12);
+            assert!((t.y[a] - t.y[b]).abs() < 1e-12);
+        }
+    }
 }
