@@ -65,13 +65,14 @@ fn mixing_length_sps_stress_on_a_log_law_is_rho_l2_shear2() {
         eps: 0.5,
         smag: 0.0,
         blin: 0.0,
+        riemann: Default::default(),
     };
     let active = vec![true; np];
     let nl = build(&s.x, &active, 2.0 * h, &per, 0);
     // With the kernel-gradient correction the SPH gradient of a linear field is exact, so
     // what remains is the closure and the profile's curvature over the kernel.
     let kgc = kgc_matrices(&s, &nl, &k, &per);
-    pass::<CubicSpline, Kgc, LaminarMixingSps, 3>(
+    pass::<CubicSpline, Kgc, LaminarMixingSps, sphysics::solver::boundary::Dynamic, 3>(
         &mut s,
         &nl,
         &k,
@@ -80,6 +81,7 @@ fn mixing_length_sps_stress_on_a_log_law_is_rho_l2_shear2() {
         &kgc,
         &pc,
         0.01 * h * h,
+        &sphysics::solver::boundary::Walls::default(),
     );
     // Particles with a full kernel support (more than 2h from the top and bottom layers).
     let mut checked = 0;
@@ -190,11 +192,12 @@ fn stress_free_dbc_bed_receives_half_the_traction_times_its_mass_ratio() {
             eps: 0.0,
             smag: 0.0,
             blin: 0.0,
+            riemann: Default::default(),
         };
         let active = vec![true; np];
         // The solver's lists: no pairs of two boundary particles.
         let nl = build(&s.x, &active, 2.0 * h, &per, nb);
-        pass::<Wendland, NoCorrection, LaminarSps, 3>(
+        pass::<Wendland, NoCorrection, LaminarSps, sphysics::solver::boundary::Dynamic, 3>(
             &mut s,
             &nl,
             &k,
@@ -203,6 +206,7 @@ fn stress_free_dbc_bed_receives_half_the_traction_times_its_mass_ratio() {
             &[],
             &pc,
             0.01 * h * h,
+            &sphysics::solver::boundary::Walls::default(),
         );
         (0..nb).map(|b| s.m[b] * s.acc[b][0]).sum()
     };

@@ -189,12 +189,39 @@ fn morris_is_refused_in_compat_mode_and_gets_a_sound_speed_with_the_fix() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// Issue 38: the gate of Case 2 (dynamic boundaries, particles 932–996 lifted at 1.5 m/s)
+/// step by step with the Fortran.
 #[test]
-fn moving_boundaries_are_refused_rather_than_run_as_fixed_walls() {
-    // Case 2's gate (particles 932–996) moves at 1.5 m/s in the original; running it as a
-    // fixed wall would be silently wrong.
+fn case2_gate_early_matches_the_fortran() {
     let root = common::fixtures().join("sphysics2d/Case2");
-    let dir = generate(&root.join("case/Case2_early.txt"), "Case2_gate");
+    let bad = compare(
+        &root.join("case/Case2_early.txt"),
+        &root.join("early/solver"),
+        "Case2_early",
+        Fixes::default(),
+    );
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}
+
+/// Issue 38: the repulsive walls and the piston-flap paddle of Case 3 step by step with the
+/// Fortran.
+#[test]
+fn case3_repulsive_walls_and_flap_early_match_the_fortran() {
+    let root = common::fixtures().join("sphysics2d/Case3");
+    let bad = compare(
+        &root.join("case/Case3_early.txt"),
+        &root.join("early/solver"),
+        "Case3_early",
+        Fixes::default(),
+    );
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}
+
+#[test]
+fn floating_bodies_are_refused_rather_than_run_as_fixed_walls() {
+    // Case 6's floating box (particles after nbfm) would be silently wrong as a fixed wall.
+    let root = common::fixtures().join("sphysics2d/Case6");
+    let dir = generate(&root.join("case/Case6_early.txt"), "Case6_refuse");
     let e = run(&RunOptions {
         dir: dir.clone(),
         ..Default::default()
@@ -202,7 +229,7 @@ fn moving_boundaries_are_refused_rather_than_run_as_fixed_walls() {
     .unwrap_err()
     .to_string();
     assert!(
-        e.contains("INDAT:28") && e.contains("moving boundaries") && e.contains("932 to nb = 996"),
+        e.contains("Floating_Bodies.txt:1") && e.contains("floating bodies"),
         "{e}"
     );
     let _ = std::fs::remove_dir_all(&dir);

@@ -62,6 +62,7 @@ fn periodic_box_conserves_momentum_over_1000_steps() {
         eps: 0.5,
         smag: 0.0,
         blin: 0.0,
+        riemann: Default::default(),
     };
     let momentum = |s: &State<2>| {
         s.v.iter()
@@ -74,7 +75,7 @@ fn periodic_box_conserves_momentum_over_1000_steps() {
     let active = vec![true; s.len()];
     for step in 0..1000 {
         let nl = build(&s.x, &active, 2.0 * h, &per, 0);
-        pass::<CubicSpline, NoCorrection, Artificial, 2>(
+        pass::<CubicSpline, NoCorrection, Artificial, sphysics::solver::boundary::Dynamic, 2>(
             &mut s,
             &nl,
             &k,
@@ -83,6 +84,7 @@ fn periodic_box_conserves_momentum_over_1000_steps() {
             &[],
             &pc,
             0.01 * h * h,
+            &sphysics::solver::boundary::Walls::default(),
         );
         if step == 0 {
             // One evaluation: the pair forces cancel.
@@ -104,6 +106,102 @@ fn periodic_box_conserves_momentum_over_1000_steps() {
             }
             s.x[a] = xn;
             s.rho[a] += dt * s.rdot[a];
+        }
+    }
+    let p1 = momentum(&s);
+    let rel = (p1 - p0).norm() / scale(&s);
+    assert!(rel < 1e-12, "momentum drift {rel:e}: {p0:?} -> {p1:?}");
+}
+
+/// The Parshikov Riemann pair terms with the MUSCL reconstruction (issue 38): the star state
+/// of a pair seen from b is the mirror of the one seen from a (u* → −u*, the same P*, the
+/// limiter odd in its arguments), so the pair forces cancel and a periodic box without walls
+/// or gravity keeps its momentum.
+#[test]
+fn parshikov_riemann_pairs_conserve_momentum() {
+    use sphysics::solver::riemann::{Parshikov, RiemannConsts};
+    use sphysics::solver::viscosity::Laminar;
+    let (n, dx) = (24, 0.01);
+    let l = n as f64 * dx;
+    let h = 1.3 * dx;
+    let mut s = periodic_state(n, dx, 11);
+    let b = 1e4;
+    let cs0 = (7.0 * b / 1000.0f64).sqrt();
+    for a in 0..s.len() {
+        let q = s.rho[a] / 1000.0;
+        s.c[a] = cs0 * q * q * q;
+    }
+    let per = Periodic {
+        length: [l, l],
+        min: [0.0, 0.0],
+    };
+    let k = CubicSpline::new(h, 2);
+    let eta2 = 0.01 * h * h;
+    let visc = Laminar { nu: 1e-6, eta2 };
+    let pc = PassConsts {
+        eps: 0.5,
+        smag: 0.0,
+        blin: 0.0,
+        riemann: RiemannConsts {
+            b,
+            rho0: 1000.0,
+            gamma: 7,
+            cs0,
+            tvd: true,
+            beta: 1.3,
+            tait: true,
+        },
+    };
+    let momentum = |s: &State<2>| {
+        s.v.iter()
+            .zip(&s.m)
+            .fold(SVector::<f64, 2>::zeros(), |acc, (v, m)| acc + *m * v)
+    };
+    let scale = |s: &State<2>| s.v.iter().zip(&s.m).map(|(v, m)| m * v.norm()).sum::<f64>();
+    let p0 = momentum(&s);
+    let dt = 1e-5;
+    let active = vec![true; s.len()];
+    let walls = sphysics::solver::boundary::Walls::default();
+    for step in 0..300 {
+        let nl = build(&s.x, &active, 2.0 * h, &per, 0);
+        pass::<CubicSpline, NoCorrection, Laminar, Parshikov, 2>(
+            &mut s,
+            &nl,
+            &k,
+            &visc,
+            &per,
+            &[],
+            &pc,
+            eta2,
+            &walls,
+        );
+        assert_eq!(
+            s.grad_rho.len(),
+            s.len(),
+            "the gradients are kept for MUSCL"
+        );
+        let f: SVector<f64, 2> = s
+            .acc
+            .iter()
+            .zip(&s.m)
+            .fold(SVector::zeros(), |a, (x, m)| a + *m * x);
+        let fs: f64 = s.acc.iter().zip(&s.m).map(|(x, m)| m * x.norm()).sum();
+        assert!(
+            f.norm() <= 1e-12 * fs,
+            "step {step}: net force {f:?} vs {fs}"
+        );
+        for a in 0..s.len() {
+            let acc = s.acc[a];
+            s.v[a] += dt * acc;
+            let mut xn = s.x[a] + dt * (s.v[a] + s.xcor[a]);
+            for c in 0..2 {
+                xn[c] = xn[c].rem_euclid(l);
+            }
+            s.x[a] = xn;
+            s.rho[a] += dt * s.rdot[a];
+            let q = s.rho[a] / 1000.0;
+            s.p[a] = b * (q.powi(7) - 1.0);
+            s.c[a] = cs0 * q * q * q;
         }
     }
     let p1 = momentum(&s);

@@ -35,6 +35,7 @@ pub fn generate(
     }
     let g = crate::gen::generate(&case)?;
     g.write(output)?;
+    motion_files(&case, output)?;
     // The transcript goes to stdout; a closed pipe (`| head`) is not an error.
     let mut out = std::io::stdout().lock();
     for line in crate::case::transcript::render(&case, &g.log) {
@@ -53,9 +54,64 @@ pub fn generate_quietly(case_file: &Path, dim: Dim, dir: &Path) -> Result<Genera
         dim,
         ..Default::default()
     };
-    let g = crate::gen::generate(&Case::read(case_file, &opts)?)?;
+    let case = Case::read(case_file, &opts)?;
+    let g = crate::gen::generate(&case)?;
     g.write(dir)?;
+    motion_files(&case, dir)?;
     Ok(g)
+}
+
+/// Copies into the run folder `dir` the motion files the solver reads there and SPHysicsgen
+/// does not write: a type-3 paddle's prescribed motion (`paddle_fileName`, found beside the
+/// case file, then in the current folder, as the generator read it) and the sliding wedge's
+/// measured trajectory (`Benchmark_4_run30.txt`, beside the case file, then in the current
+/// folder). A file already in `dir` is left as it is.
+pub fn motion_files(case: &Case, dir: &Path) -> Result<()> {
+    use crate::case::Geometry;
+    let (paddles, wedge) = match &case.geometry {
+        Geometry::Box(b) => (&b.wavemakers[..], false),
+        Geometry::Beach(b) => (&b.wavemakers[..], b.wedge.is_some()),
+        _ => (&[][..], false),
+    };
+    let mut wanted: Vec<(String, Option<std::path::PathBuf>, bool)> = paddles
+        .iter()
+        .filter_map(|p| p.file_path.clone())
+        .filter_map(|p| {
+            let name = p.file_name()?.to_string_lossy().into_owned();
+            Some((name, Some(p), true))
+        })
+        .collect();
+    if wedge {
+        // The generator does not need the trajectory: without it the solver says so.
+        let name = crate::solver::objects::wedge::TRAJECTORY.to_string();
+        wanted.push((name, None, false));
+    }
+    let beside = case.source.parent().unwrap_or(Path::new("."));
+    for (name, known, needed) in wanted {
+        let target = dir.join(&name);
+        if target.exists() {
+            continue;
+        }
+        let from = known
+            .into_iter()
+            .chain([beside.join(&name), Path::new(".").join(&name)])
+            .find(|p| p.exists());
+        match from {
+            Some(f) => {
+                std::fs::copy(&f, &target).map_err(|e| Error::io(&target, e))?;
+            }
+            None if !needed => {}
+            None => {
+                return Err(Error::parse(
+                    crate::error::Location::new(&case.source, 0),
+                    "motion file",
+                    format!("{name} beside the case file or in the current folder"),
+                    "no such file".to_string(),
+                ))
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The legacy `SPHysicsgen_2D` / `SPHysicsgen_3D`: the answers from standard input, the files

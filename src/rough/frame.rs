@@ -119,7 +119,7 @@ impl<const D: usize> SavedFrame<D> {
             // Boundary particles exert no force on the fluid; the force on them from the fluid
             // (their acc) is unchanged and is weighed with their own masses (`core.s.m`).
             s.m[..s.nb].fill(0.0);
-            phys.forces(&mut s, nl, per);
+            phys.forces(&mut s, nl, per, &crate::solver::boundary::Walls::default());
             *t = boundary_x_forces(&s, &core.s.m, width, dx).to_vec();
             t.extend(cuts.iter().map(|&c| {
                 fluid

@@ -9,6 +9,7 @@
 
 use crate::error::{Error, Location, Result};
 use crate::io::indat::{Indat, RoughChannel};
+use crate::io::normals::Normals;
 use crate::io::options::{
     Algorithm, Boundary, DensityFilter, Eos, Kernel, KernelCorrection, Lattice, RestartMode,
     RiemannSolver, Viscosity, WallDensity,
@@ -16,6 +17,7 @@ use crate::io::options::{
 use crate::io::Dim;
 use crate::rough::mixing::MixingLength;
 use crate::rough::roughness::Roughness;
+use crate::solver::objects::Objects;
 use crate::solver::shifting::Shifting;
 use std::path::{Path, PathBuf};
 
@@ -140,8 +142,13 @@ pub struct RunConfig {
     pub dbc_every: i64,
     /// Verlet's Euler step every this many steps (≥ 1). SPHysics: `ndt_VerletPerform`.
     pub verlet_every: i64,
-    /// Riemann solver. SPHysics: `iRiemannSolver`.
+    /// Riemann solver. SPHysics: `iRiemannSolver`. It acts with repulsive walls only: with
+    /// dynamic boundaries SPHysics compiles the ordinary pair routines (docs/solver/riemann.md).
     pub riemann: RiemannSolver,
+    /// MUSCL reconstruction of the Riemann states. SPHysics: `iTVD`.
+    pub tvd: bool,
+    /// The slope limiter's β. SPHysics: `beta_lim`.
+    pub beta_lim: f64,
     /// Initial lattice. SPHysics: `lattice`.
     pub lattice: Lattice,
     /// Restart mode. SPHysics: `i_restartRun`.
@@ -188,6 +195,27 @@ pub struct RunConfig {
     pub shifting: Option<Shifting>,
     /// The quirk fixes.
     pub fixes: Fixes,
+    /// Repulsive walls: `NORMALS.init` (its pointers) and the wall force's INDAT values
+    /// (None for dynamic boundaries).
+    pub repulsive: Option<RepulsiveConfig>,
+    /// The prescribed moving objects (gate, paddle, wedge) of the boundary particles
+    /// nbf+1..nb.
+    pub objects: Objects,
+}
+
+/// What repulsive walls read: the pointers of `NORMALS.init` and INDAT's values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RepulsiveConfig {
+    /// `NORMALS.init` as read.
+    pub normals: Normals,
+    /// Where it was read from.
+    pub file: PathBuf,
+    /// Still-water depth. SPHysics: `h_SWL`.
+    pub h_swl: f64,
+    /// Sound-speed coefficient (β = coef/10). SPHysics: `coef`.
+    pub coef: f64,
+    /// Wall viscosity. SPHysics: `visc_wall`.
+    pub visc_wall: f64,
 }
 
 /// Refuses the values that can only give a run that hangs, never ends or fills its files with
@@ -343,33 +371,49 @@ impl RunConfig {
                 d.i_density_filter.to_string(),
             )
         })?;
-        let boundary = match Boundary::from_code(d.i_bc) {
-            Some(Boundary::Dynamic) => Boundary::Dynamic,
-            _ => {
-                return Err(Error::Unsupported {
+        let boundary = Boundary::from_code(d.i_bc)
+            .ok_or_else(|| bad(file, 5, "iBC", d.i_bc, "1 (repulsive) or 2 (dynamic)"))?;
+        let dir = file.parent().unwrap_or_else(|| Path::new("."));
+        let dim = if d.dim() == Dim::Three { 3 } else { 2 };
+        let nb = d.nb.max(0) as usize;
+        let nbf = d.nbf.max(0) as usize;
+        let objects = Objects::read(dir, nb, nbf, dim)?;
+        let repulsive = if boundary == Boundary::Repulsive {
+            let nfile = dir.join("NORMALS.init");
+            if !nfile.exists() {
+                return Err(Error::Inconsistent {
                     location: Location::new(file, 5),
-                    message: "repulsive (Monaghan) boundaries are not implemented in the \
-                              solver yet; dynamic boundaries (iBC = 2) are"
-                        .into(),
-                })
+                    message: format!(
+                        "repulsive walls (iBC = 1) need NORMALS.init beside INDAT in {}",
+                        dir.display()
+                    ),
+                });
             }
+            Some(RepulsiveConfig {
+                normals: Normals::read(&nfile)?,
+                file: nfile,
+                h_swl: f64::from(d.h_swl),
+                coef: f64::from(d.coef),
+                visc_wall: f64::from(d.visc_wall),
+            })
+        } else {
+            None
         };
-        if d.nbf < d.nb {
-            return Err(Error::Unsupported {
-                location: Location::new(file, 28),
-                message: format!(
-                    "moving boundaries (gates, paddles, wedges, floating bodies: particles \
-                     nbf + 1 = {} to nb = {}) are not implemented in the solver yet; only \
-                     fixed boundaries (nbf = nb) are",
-                    d.nbf + 1,
-                    d.nb
-                ),
-            });
-        }
-        if d.i_riemann_solver != 0 {
+        let riemann = RiemannSolver::from_code(d.i_riemann_solver).ok_or_else(|| {
+            bad(
+                file,
+                41,
+                "iRiemannSolver",
+                d.i_riemann_solver,
+                "0 (none), 1 (conservative) or 2 (non-conservative)",
+            )
+        })?;
+        if riemann == RiemannSolver::Conservative {
             return Err(Error::Unsupported {
                 location: Location::new(file, 41),
-                message: "Riemann solvers are not implemented in the solver yet".into(),
+                message: "the conservative (Vila) Riemann solver is not simulated yet; the \
+                          non-conservative one (Parshikov, iRiemannSolver = 2) is"
+                    .into(),
             });
         }
         let kernel = Kernel::from_code(d.i_kernel)
@@ -443,7 +487,9 @@ impl RunConfig {
                 .unwrap_or(WallDensity::Continuity),
             dbc_every: i64::from(d.ndt_dbc_perform.max(1)),
             verlet_every: i64::from(d.ndt_verlet_perform.max(1)),
-            riemann: RiemannSolver::None,
+            riemann,
+            tvd: d.i_tvd == 1,
+            beta_lim: f64::from(d.beta_lim),
             lattice,
             restart,
             periodic: [
@@ -478,6 +524,8 @@ impl RunConfig {
             rough,
             shifting,
             fixes,
+            repulsive,
+            objects,
         })
     }
 

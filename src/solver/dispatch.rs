@@ -3,13 +3,14 @@
 //! monomorphised force pass behind a [`Physics`] object called once per pass
 //! (docs/ARCHITECTURE.md §2).
 
-use super::boundary;
+use super::boundary::{self, Dynamic, Model, Repulsive, Walls};
 use super::config::RunConfig;
 use super::correction::{Correction, Kc, Kgc, NoCorrection};
 use super::filter;
-use super::forces::{self, PassConsts};
+use super::forces::{self, Gathered, PassConsts};
 use super::kernel::{CubicSpline, Gaussian, Kernel, Quadratic, Wendland};
 use super::neighbours::{Neighbours, Periodic};
+use super::riemann::Parshikov;
 use super::shifting::{self, Shift, Shifting};
 use super::viscosity::{Artificial, Laminar, LaminarMixingSps, LaminarSps, Viscosity};
 use super::State;
@@ -21,7 +22,13 @@ use std::marker::PhantomData;
 pub trait Physics<const D: usize>: Send + Sync {
     /// One force evaluation (KGC pre-pass included); returns `visc_dt` and the number of
     /// directed pair interactions.
-    fn forces(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) -> (f64, u64);
+    fn forces(
+        &self,
+        s: &mut State<D>,
+        nl: &Neighbours,
+        per: &Periodic<D>,
+        walls: &Walls<D>,
+    ) -> (f64, u64);
     /// Shepard filter.
     fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>);
     /// MLS filter.
@@ -55,25 +62,33 @@ pub trait Physics<const D: usize>: Send + Sync {
     fn describe(&self) -> String;
 }
 
-struct Concrete<K, C, V> {
+struct Concrete<K, C, V, B> {
     k: K,
     visc: V,
     pc: PassConsts,
     eta2: f64,
-    names: [&'static str; 3],
-    _c: PhantomData<C>,
+    names: [&'static str; 4],
+    _c: PhantomData<(C, B)>,
 }
 
-impl<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize> Physics<D>
-    for Concrete<K, C, V>
+impl<K: Kernel, C: Correction<D>, V: Viscosity<D> + Gathered<D>, B: Model, const D: usize>
+    Physics<D> for Concrete<K, C, V, B>
 {
-    fn forces(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) -> (f64, u64) {
+    fn forces(
+        &self,
+        s: &mut State<D>,
+        nl: &Neighbours,
+        per: &Periodic<D>,
+        walls: &Walls<D>,
+    ) -> (f64, u64) {
         let kgc: Vec<SMatrix<f64, D, D>> = if C::CODE == 2 {
             forces::kgc_matrices(s, nl, &self.k, per)
         } else {
             Vec::new()
         };
-        forces::pass::<K, C, V, D>(s, nl, &self.k, &self.visc, per, &kgc, &self.pc, self.eta2)
+        forces::pass::<K, C, V, B, D>(
+            s, nl, &self.k, &self.visc, per, &kgc, &self.pc, self.eta2, walls,
+        )
     }
     fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) {
         filter::shepard(s, nl, &self.k, per);
@@ -125,24 +140,24 @@ impl<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize> Physics<D>
     }
 }
 
-fn with_visc<K: Kernel, C: Correction<D>, const D: usize>(
+fn with_visc<K: Kernel, C: Correction<D>, B: Model, const D: usize>(
     cfg: &RunConfig,
     k: K,
-    names: [&'static str; 2],
+    names: [&'static str; 3],
     pc: PassConsts,
 ) -> Box<dyn Physics<D>> {
     let h = cfg.h;
     let eta2 = cfg.eta2;
     let nu = cfg.viscos_val;
     let lam = Laminar { nu, eta2 };
-    fn mk<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
+    fn mk<K: Kernel, C: Correction<D>, V: Viscosity<D> + Gathered<D>, B: Model, const D: usize>(
         k: K,
         visc: V,
         pc: PassConsts,
         eta2: f64,
-        names: [&'static str; 3],
+        names: [&'static str; 4],
     ) -> Box<dyn Physics<D>> {
-        Box::new(Concrete::<K, C, V> {
+        Box::new(Concrete::<K, C, V, B> {
             k,
             visc,
             pc,
@@ -153,20 +168,20 @@ fn with_visc<K: Kernel, C: Correction<D>, const D: usize>(
     }
     let mixing = cfg.rough.as_ref().and_then(|r| r.mixing);
     match (cfg.viscosity, mixing) {
-        (options::Viscosity::Artificial, _) => mk::<K, C, _, D>(
+        (options::Viscosity::Artificial, _) => mk::<K, C, _, B, D>(
             k,
             Artificial { alpha: nu, h, eta2 },
             pc,
             eta2,
-            [names[0], names[1], "artificial"],
+            [names[0], names[1], "artificial", names[2]],
         ),
         (options::Viscosity::Laminar, _) => {
-            mk::<K, C, _, D>(k, lam, pc, eta2, [names[0], names[1], "laminar"])
+            mk::<K, C, _, B, D>(k, lam, pc, eta2, [names[0], names[1], "laminar", names[2]])
         }
         (options::Viscosity::MixingLengthSps, Some(lengths)) => {
             let [dx, dy, dz] = cfg.spacing;
             let spacing2 = dx * dx + dy * dy + dz * dz;
-            mk::<K, C, _, D>(
+            mk::<K, C, _, B, D>(
                 k,
                 LaminarMixingSps {
                     laminar: lam,
@@ -178,54 +193,108 @@ fn with_visc<K: Kernel, C: Correction<D>, const D: usize>(
                 },
                 pc,
                 eta2,
-                [names[0], names[1], "laminar + mixing-length SPS"],
+                [names[0], names[1], "laminar + mixing-length SPS", names[2]],
             )
         }
         // The configuration refuses the mixing-length SPS without its lengths.
         (options::Viscosity::LaminarSps | options::Viscosity::MixingLengthSps, _) => {
-            mk::<K, C, _, D>(
+            mk::<K, C, _, B, D>(
                 k,
                 LaminarSps { laminar: lam },
                 pc,
                 eta2,
-                [names[0], names[1], "laminar + SPS"],
+                [names[0], names[1], "laminar + SPS", names[2]],
             )
         }
     }
 }
 
-fn with_correction<K: Kernel, const D: usize>(
+fn with_correction<K: Kernel, B: Model, const D: usize>(
+    cfg: &RunConfig,
+    k: K,
+    names: [&'static str; 2],
+    pc: PassConsts,
+) -> Box<dyn Physics<D>> {
+    let [name, walls] = names;
+    match cfg.correction {
+        KernelCorrection::None => {
+            with_visc::<K, NoCorrection, B, D>(cfg, k, [name, "no correction", walls], pc)
+        }
+        KernelCorrection::Kc => with_visc::<K, Kc, B, D>(cfg, k, [name, "KC", walls], pc),
+        KernelCorrection::Kgc => with_visc::<K, Kgc, B, D>(cfg, k, [name, "KGC", walls], pc),
+    }
+}
+
+fn with_boundary<K: Kernel, const D: usize>(
     cfg: &RunConfig,
     k: K,
     name: &'static str,
     pc: PassConsts,
 ) -> Box<dyn Physics<D>> {
-    match cfg.correction {
-        KernelCorrection::None => {
-            with_visc::<K, NoCorrection, D>(cfg, k, [name, "no correction"], pc)
+    match (cfg.boundary, cfg.riemann) {
+        (options::Boundary::Repulsive, options::RiemannSolver::NonConservative) => {
+            with_correction::<K, Parshikov, D>(
+                cfg,
+                k,
+                [name, "repulsive walls + Parshikov Riemann solver"],
+                pc,
+            )
         }
-        KernelCorrection::Kc => with_visc::<K, Kc, D>(cfg, k, [name, "KC"], pc),
-        KernelCorrection::Kgc => with_visc::<K, Kgc, D>(cfg, k, [name, "KGC"], pc),
+        (options::Boundary::Repulsive, _) => {
+            with_correction::<K, Repulsive, D>(cfg, k, [name, "repulsive walls"], pc)
+        }
+        (options::Boundary::Dynamic, _) => {
+            with_correction::<K, Dynamic, D>(cfg, k, [name, "dynamic boundaries"], pc)
+        }
     }
 }
 
-/// The per-pair physics of a run: its kernel, kernel correction and viscosity as one
-/// monomorphised pass.
+/// The per-pair physics of a run: its kernel, boundary model, kernel correction and
+/// viscosity as one monomorphised pass.
+///
+/// The passes are built by the two non-generic functions [`physics_2d`] and [`physics_3d`],
+/// so they are compiled once, in this crate: a generic function would be instantiated again
+/// in every crate that calls it (every test and example binary), with all of its hundreds
+/// of pass types.
 pub fn physics<const D: usize>(cfg: &RunConfig) -> Box<dyn Physics<D>> {
+    let any: Box<dyn std::any::Any> = match D {
+        2 => Box::new(physics_2d(cfg)),
+        _ => Box::new(physics_3d(cfg)),
+    };
+    match any.downcast::<Box<dyn Physics<D>>>() {
+        Ok(p) => *p,
+        // D is 2 or 3 (`Dim`), so the box holds a Box<dyn Physics<D>>.
+        Err(_) => unreachable!("the solver runs in 2 or 3 dimensions"),
+    }
+}
+
+/// [`physics`] in 2D.
+#[inline(never)]
+pub fn physics_2d(cfg: &RunConfig) -> Box<dyn Physics<2>> {
+    build::<2>(cfg)
+}
+
+/// [`physics`] in 3D.
+#[inline(never)]
+pub fn physics_3d(cfg: &RunConfig) -> Box<dyn Physics<3>> {
+    build::<3>(cfg)
+}
+
+fn build<const D: usize>(cfg: &RunConfig) -> Box<dyn Physics<D>> {
     let h = cfg.h;
     let pc = PassConsts::of(cfg);
     match cfg.kernel {
         KernelKind::Gaussian => {
-            with_correction::<Gaussian, D>(cfg, Gaussian::new(h, D), "Gaussian", pc)
+            with_boundary::<Gaussian, D>(cfg, Gaussian::new(h, D), "Gaussian", pc)
         }
         KernelKind::Quadratic => {
-            with_correction::<Quadratic, D>(cfg, Quadratic::new(h, D), "quadratic", pc)
+            with_boundary::<Quadratic, D>(cfg, Quadratic::new(h, D), "quadratic", pc)
         }
         KernelKind::CubicSpline => {
-            with_correction::<CubicSpline, D>(cfg, CubicSpline::new(h, D), "cubic spline", pc)
+            with_boundary::<CubicSpline, D>(cfg, CubicSpline::new(h, D), "cubic spline", pc)
         }
         KernelKind::Wendland => {
-            with_correction::<Wendland, D>(cfg, Wendland::new(h, D), "Wendland", pc)
+            with_boundary::<Wendland, D>(cfg, Wendland::new(h, D), "Wendland", pc)
         }
     }
 }

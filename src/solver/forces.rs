@@ -4,10 +4,12 @@
 //! not depend on the thread count. Generic over kernel, kernel correction and viscosity: the
 //! options are resolved before the loop, which holds only the physics' own branches.
 
+use super::boundary::{Model, Walls};
 use super::config::RunConfig;
 use super::correction::{kgc_inverse, Correction};
 use super::kernel::Kernel;
 use super::neighbours::{Neighbours, Periodic};
+use super::riemann::{self, RiemannConsts, Side};
 use super::viscosity::{Pair, Viscosity};
 use super::State;
 use nalgebra::{SMatrix, SVector};
@@ -22,6 +24,8 @@ pub struct PassConsts {
     pub smag: f64,
     /// SPS (2/3)·0.0066·Δl². SPHysics: `Blin_const`.
     pub blin: f64,
+    /// The Riemann star state's constants (used with a Riemann solver only).
+    pub riemann: RiemannConsts,
 }
 
 impl PassConsts {
@@ -33,6 +37,15 @@ impl PassConsts {
             eps: cfg.eps,
             smag,
             blin,
+            riemann: RiemannConsts {
+                b: cfg.b,
+                rho0: cfg.rho0,
+                gamma: cfg.gamma.round() as i32,
+                cs0: (cfg.gamma * cfg.b / cfg.rho0).sqrt(),
+                tvd: cfg.tvd,
+                beta: cfg.beta_lim,
+                tait: cfg.eos == crate::io::options::Eos::Tait,
+            },
         }
     }
 }
@@ -41,7 +54,7 @@ impl PassConsts {
 /// a pair touches one or two cache lines for it instead of one per attribute array; built
 /// once per pass.
 #[derive(Clone, Copy)]
-struct Near<const D: usize> {
+pub struct Near<const D: usize> {
     x: SVector<f64, D>,
     v: SVector<f64, D>,
     /// P/ρ².
@@ -57,11 +70,36 @@ struct Near<const D: usize> {
 /// τ/ρ² beside it for SPS cases, so that the stress of b arrives with b's other values instead
 /// of from a second array (one more cache miss per pair in a developed flow, where b's index
 /// is far from a's). Chosen once per pass from `Viscosity::SPS`.
-trait Record<const D: usize>: Copy + Send + Sync {
+pub trait Record<const D: usize>: Copy + Send + Sync {
+    /// The record of particle `a`.
     fn of(s: &State<D>, a: usize) -> Self;
+    /// The values every pair reads.
     fn near(&self) -> &Near<D>;
     /// The stored τ/ρ² (zero for a case without SPS).
     fn tau(&self) -> SMatrix<f64, D, D>;
+}
+
+/// The neighbour record a viscosity's pass reads ([`Near`], or [`NearSps`] for SPS), chosen
+/// by type so that each pass instantiates one pair loop.
+pub trait Gathered<const D: usize> {
+    /// The record type.
+    type Rec: Record<D>;
+}
+
+impl<const D: usize> Gathered<D> for super::viscosity::Artificial {
+    type Rec = Near<D>;
+}
+
+impl<const D: usize> Gathered<D> for super::viscosity::Laminar {
+    type Rec = Near<D>;
+}
+
+impl<const D: usize> Gathered<D> for super::viscosity::LaminarSps {
+    type Rec = NearSps<D>;
+}
+
+impl<const D: usize> Gathered<D> for super::viscosity::LaminarMixingSps {
+    type Rec = NearSps<D>;
 }
 
 impl<const D: usize> Record<D> for Near<D> {
@@ -90,7 +128,7 @@ impl<const D: usize> Record<D> for Near<D> {
 
 /// [`Near`] with the SPS stress τ/ρ² of the particle.
 #[derive(Clone, Copy)]
-struct NearSps<const D: usize> {
+pub struct NearSps<const D: usize> {
     near: Near<D>,
     tau: SMatrix<f64, D, D>,
 }
@@ -122,6 +160,7 @@ struct Rates<const D: usize> {
     visc_dt: f64,
     shepard: f64,
     grad: SMatrix<f64, D, D>,
+    grad_rho: SVector<f64, D>,
     pairs: u32,
 }
 
@@ -153,7 +192,13 @@ pub fn kgc_matrices<K: Kernel, const D: usize>(
 /// new stress; returns the pass's `visc_dt` (signed maximum of r·v/(r² + η²)) and the number of
 /// (directed) pair interactions.
 #[allow(clippy::too_many_arguments)]
-pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
+pub fn pass<
+    K: Kernel,
+    C: Correction<D>,
+    V: Viscosity<D> + Gathered<D>,
+    B: Model,
+    const D: usize,
+>(
     s: &mut State<D>,
     nl: &Neighbours,
     k: &K,
@@ -162,18 +207,24 @@ pub fn pass<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
     kgc: &[SMatrix<f64, D, D>],
     pc: &PassConsts,
     eta2: f64,
+    walls: &Walls<D>,
 ) -> (f64, u64) {
-    let rates = if V::SPS {
-        pair_rates::<NearSps<D>, K, C, V, D>(s, nl, k, visc, per, kgc, eta2)
-    } else {
-        pair_rates::<Near<D>, K, C, V, D>(s, nl, k, visc, per, kgc, eta2)
-    };
-    finish::<K, C, V, D>(s, &rates, k, visc, pc)
+    let rates = pair_rates::<V::Rec, K, C, V, B, D>(s, nl, k, visc, per, kgc, eta2, walls, pc);
+    finish::<K, C, V, B, D>(s, &rates, k, visc, pc)
 }
 
-/// The pair sums of every particle, reading neighbours from records of type `R`.
+/// The pair sums of every particle, reading neighbours from records of type `R`. With
+/// repulsive walls (`B`), boundary particles get no rates and a fluid–wall pair gives the
+/// fluid particle the wall force and the wall viscosity only (docs/solver/boundaries.md §3).
 #[allow(clippy::too_many_arguments)]
-fn pair_rates<R: Record<D>, K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
+fn pair_rates<
+    R: Record<D>,
+    K: Kernel,
+    C: Correction<D>,
+    V: Viscosity<D>,
+    B: Model,
+    const D: usize,
+>(
     s: &State<D>,
     nl: &Neighbours,
     k: &K,
@@ -181,7 +232,21 @@ fn pair_rates<R: Record<D>, K: Kernel, C: Correction<D>, V: Viscosity<D>, const 
     per: &Periodic<D>,
     kgc: &[SMatrix<f64, D, D>],
     eta2: f64,
+    walls: &Walls<D>,
+    pc: &PassConsts,
 ) -> Vec<Rates<D>> {
+    let rk = pc.riemann;
+    // MUSCL: the gradients of the previous force evaluation (none on the first).
+    let muscl = B::PARSHIKOV && rk.tvd && !s.grad_v.is_empty();
+    let wc = walls.consts.unwrap_or(super::boundary::WallConsts {
+        h: 1.0,
+        h_swl: 1.0,
+        beta: 1.0,
+        cs0: 1.0,
+        visc_wall: 0.0,
+        g: 1.0,
+        eta2,
+    });
     let n = s.len();
     let near: Vec<R> = (0..n).into_par_iter().map(|a| R::of(s, a)).collect();
     let tensile = k.tensile_w();
@@ -199,9 +264,10 @@ fn pair_rates<R: Record<D>, K: Kernel, C: Correction<D>, V: Viscosity<D>, const 
                 visc_dt: 0.0,
                 shepard: 0.0,
                 grad: SMatrix::zeros(),
+                grad_rho: SVector::zeros(),
                 pairs: 0,
             };
-            if s.iflag[a] == 0 {
+            if s.iflag[a] == 0 || (B::REPULSIVE && a < nb) {
                 return r;
             }
             let la = if C::CODE == 2 && !kgc.is_empty() {
@@ -234,6 +300,71 @@ fn pair_rates<R: Record<D>, K: Kernel, C: Correction<D>, V: Viscosity<D>, const 
                     let vd = dot / (r2 + eta2);
                     if vd > r.visc_dt {
                         r.visc_dt = vd;
+                    }
+                    if B::REPULSIVE && b < nb {
+                        let vert = D - 1;
+                        r.acc += walls.force(&wc, b, d, pa.x[vert], pa.v, pa.c, q.x[vert], q.v);
+                        r.acc += (pa.vol * wc.visc_wall * d.dot(&g) / (r2 + eta2)) * dv;
+                        return;
+                    }
+                    if B::PARSHIKOV {
+                        // The star state along e = (x_b − x_a)/r, left = a, right = b.
+                        let e = -d / dist;
+                        let (mut rl, mut rr) = (pa.rho, q.rho);
+                        let (mut ul, mut ur) = (pa.v.dot(&e), q.v.dot(&e));
+                        if muscl {
+                            let half = 0.5 * dist;
+                            let da = half * s.grad_rho[a].dot(&e);
+                            let db = half * s.grad_rho[b].dot(&e);
+                            let dr = riemann::limited(da, db, rk.beta, rr - rl);
+                            rl += dr;
+                            rr -= dr;
+                            let da = half * e.dot(&(s.grad_v[a] * e));
+                            let db = half * e.dot(&(s.grad_v[b] * e));
+                            let du = riemann::limited(da, db, rk.beta, ur - ul);
+                            ul += du;
+                            ur -= du;
+                        }
+                        let side = |rho: f64, u: f64, p0: &Near<D>| {
+                            let (p, c) = if rk.tait && rho != p0.rho {
+                                let qq = rho / rk.rho0;
+                                (rk.b * (qq.powi(rk.gamma) - 1.0), rk.cs0 * qq * qq * qq)
+                            } else {
+                                (p0.p, p0.c)
+                            };
+                            Side { rho, u, p, c }
+                        };
+                        let (us, ps) = riemann::star(side(rl, ul, &pa), side(rr, ur, q), &rk);
+                        let m_b = q.m;
+                        let f = 2.0 * ps / (pa.rho * q.rho);
+                        r.acc -= (m_b * f) * g;
+                        let tau_b = rec.tau();
+                        let pair = Pair {
+                            dv,
+                            rab: d,
+                            r2,
+                            g,
+                            rho: [pa.rho, q.rho],
+                            c_bar: 0.5 * (pa.c + q.c),
+                            dot,
+                            m_b,
+                        };
+                        let (va, term2) = visc.pair(&pair, [&tau_a, &tau_b]);
+                        r.acc += va;
+                        // (u* e − v_a)·g: the star velocity relative to a.
+                        let rel = (us * e - pa.v).dot(&g);
+                        r.rdot -= 2.0 * pa.rho * q.vol * rel;
+                        r.tedot += m_b * (term2 - f * rel);
+                        let rho_bar = 0.5 * (pa.rho + q.rho);
+                        r.ux -= (m_b * w / rho_bar) * dv;
+                        if C::CODE == 1 {
+                            r.shepard += w * q.vol;
+                        }
+                        if V::SPS || rk.tvd {
+                            r.grad -= q.vol * dv * g.transpose();
+                            r.grad_rho -= q.vol * (pa.rho - q.rho) * g;
+                        }
+                        return;
                     }
                     let mut p_v = pa.pr + q.pr;
                     if let Some(wdp) = tensile {
@@ -275,7 +406,7 @@ fn pair_rates<R: Record<D>, K: Kernel, C: Correction<D>, V: Viscosity<D>, const 
 
 /// Writes a pass's pair sums into the state (XSPH with its Shepard sum, the SPS stress from
 /// the velocity gradients) and returns the pass's `visc_dt` and pair count.
-fn finish<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
+fn finish<K: Kernel, C: Correction<D>, V: Viscosity<D>, B: Model, const D: usize>(
     s: &mut State<D>,
     rates: &[Rates<D>],
     k: &K,
@@ -317,6 +448,11 @@ fn finish<K: Kernel, C: Correction<D>, V: Viscosity<D>, const D: usize>(
         if r.visc_dt > visc_dt {
             visc_dt = r.visc_dt;
         }
+    }
+    if B::PARSHIKOV && pc.riemann.tvd {
+        // Kept for the next evaluation's reconstruction (fluid only; boundary rows are zero).
+        s.grad_v = rates.iter().map(|r| r.grad).collect();
+        s.grad_rho = rates.iter().map(|r| r.grad_rho).collect();
     }
     if V::SPS {
         for (a, r) in rates.iter().enumerate() {

@@ -14,6 +14,7 @@
 //! A case that uses no hook has an empty list: the step runs exactly the code it would run
 //! without hooks. Hooks are called once per stage, never per particle pair.
 
+use super::checkpoint::{Reader, Writer};
 use super::shifting::{self, Shifting};
 use super::step::Core;
 use crate::error::Result;
@@ -43,8 +44,18 @@ pub trait Hook<const D: usize>: Send {
     /// After each force evaluation's pair pass (the rates are fresh in the state).
     fn after_forces(&mut self, _core: &mut Core<D>) {}
 
-    /// After an update of the positions; `dt` is the step's time step.
+    /// After an update of the positions; `dt` is the step's time step as SPHysics' moving
+    /// objects read it at that point (the new one at the predictor–corrector's end), and
+    /// [`Core::time`] the time at the start of the step.
     fn after_update(&mut self, _core: &mut Core<D>, _at: Update, _dt: f64) -> Result<()> {
+        Ok(())
+    }
+
+    /// Writes the state the hook keeps between steps into a checkpoint (none by default).
+    fn save(&self, _w: &mut Writer) {}
+
+    /// Reads what [`Hook::save`] wrote.
+    fn load(&mut self, _r: &mut Reader) -> Result<()> {
         Ok(())
     }
 }
@@ -84,6 +95,23 @@ impl<const D: usize> Hooks<D> {
         for h in &mut self.list {
             h.after_forces(core);
         }
+    }
+
+    /// Writes every hook's state, in order (nothing for hooks without state, so a case
+    /// without stateful hooks writes the checkpoint it wrote before hooks had state).
+    pub fn save(&self, w: &mut Writer) {
+        for h in &self.list {
+            h.save(w);
+        }
+    }
+
+    /// Reads what [`Hooks::save`] wrote, over the same hooks (the run's configuration makes
+    /// the same list).
+    pub fn load(&mut self, r: &mut Reader) -> Result<()> {
+        for h in &mut self.list {
+            h.load(r)?;
+        }
+        Ok(())
     }
 
     /// Calls every hook's [`Hook::after_update`].

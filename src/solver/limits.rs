@@ -128,6 +128,19 @@ impl<const D: usize> Domain<D> {
                 }
             }
         }
+        // Moving boundary particles (gates, paddles, wedges) wrap too in periodic runs.
+        for a in s.nbf..s.nb {
+            for k in 0..D - 1 {
+                let l = self.periodic.length[k];
+                if l > 0.0 {
+                    if s.x[a][k] > self.max[k] {
+                        s.x[a][k] -= l;
+                    } else if s.x[a][k] < self.min[k] {
+                        s.x[a][k] += l;
+                    }
+                }
+            }
+        }
         if let (true, Some((a, x, floor))) = (ncases >= MAX_LOST_AT_ONCE, first) {
             let at: Vec<String> = x.iter().map(|c| format!("{c:.6}")).collect();
             return Err(Error::Unstable {

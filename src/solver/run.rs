@@ -303,7 +303,7 @@ fn run_dim<const D: usize>(
         let ipoute = (now - sch.trec_ini) - sch.out * c.ngrab as f32 >= sch.out;
         let used = clock.dt;
         let t_before = clock.seconds();
-        let next = match stepper.step(f64::from(used)) {
+        let next = match stepper.step(t_before, f64::from(used)) {
             Ok(n) => n as f32,
             Err(e) => return Err(at_step(e, &clock, dir)),
         };

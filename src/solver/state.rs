@@ -40,6 +40,12 @@ pub struct State<const D: usize> {
     /// SPS stress τ/ρ² of the last force evaluation (zeros unless SPS): the momentum term's
     /// form, [`crate::solver::viscosity::Viscosity::stress`] over ρ.
     pub tau: Vec<SMatrix<f64, D, D>>,
+    /// Density gradient of the last force evaluation, kept for the next one's MUSCL
+    /// reconstruction (Riemann solver with TVD only; empty otherwise). SPHysics: `drhodx_CSPHo`.
+    pub grad_rho: Vec<SVector<f64, D>>,
+    /// Velocity gradient ∂v_i/∂x_j of the last force evaluation, for the same (empty
+    /// otherwise). SPHysics: `dudx_CSPHo`, ….
+    pub grad_v: Vec<SMatrix<f64, D, D>>,
 }
 
 impl<const D: usize> State<D> {
@@ -77,6 +83,8 @@ impl<const D: usize> State<D> {
             tedot: vec![0.0; n],
             xcor: vec![SVector::zeros(); n],
             tau: vec![SMatrix::zeros(); n],
+            grad_rho: Vec::new(),
+            grad_v: Vec::new(),
             x,
             v,
             rho,

@@ -6,7 +6,7 @@
 //! them, with the stage hooks ([`crate::solver::hooks`]) between; [`crate::solver::stepper`]
 //! puts a run's together.
 
-use super::boundary;
+use super::boundary::{self, WallConsts, Walls};
 use super::checkpoint::{Reader, Writer};
 use super::config::RunConfig;
 use super::dispatch::Physics;
@@ -78,6 +78,11 @@ pub struct Core<const D: usize> {
     wall_offset: Vec<f64>,
     /// Particles parked since the integrator last cleared their history.
     parked: Vec<usize>,
+    /// The time at the start of the current step, as the moving objects read it.
+    /// SPHysics: `time` inside the step.
+    pub time: f64,
+    /// The frames of repulsive walls (empty for dynamic boundaries).
+    pub walls: Walls<D>,
 }
 
 /// A vector from the x, y, z columns of a particle file (y dropped in 2D).
@@ -121,6 +126,21 @@ impl<const D: usize> Core<D> {
         }
         eos.apply(&mut s, 0..np);
         let domain = Domain::of(&cfg, &s);
+        let walls = match &cfg.repulsive {
+            Some(r) => {
+                let consts = WallConsts {
+                    h: cfg.h,
+                    h_swl: r.h_swl,
+                    beta: r.coef / 10.0,
+                    cs0: (cfg.gamma * cfg.b / cfg.rho0).sqrt(),
+                    visc_wall: r.visc_wall,
+                    g: f64::from(crate::constants::G),
+                    eta2: cfg.eta2,
+                };
+                Walls::new(&r.normals, &r.file, &s.x, cfg.nb, consts, &domain.periodic)?
+            }
+            None => Walls::default(),
+        };
         let mut g = State::<D>::gravity(f64::from(crate::constants::G));
         if let Some(r) = &cfg.rough {
             // Gravity becomes the block's vector (tilted by the bed slope in a flume).
@@ -143,6 +163,8 @@ impl<const D: usize> Core<D> {
             dbc_count: 0,
             wall_offset: Vec::new(),
             parked: Vec::new(),
+            time: 0.0,
+            walls,
         })
     }
 
@@ -184,6 +206,16 @@ impl<const D: usize> Core<D> {
         w.f64(dm.xtrash);
         w.usize(dm.lost);
         w.usize(dm.lost_floor);
+        if self.muscl() {
+            w.vecs(&s.grad_rho);
+            w.mats(&s.grad_v);
+        }
+    }
+
+    /// Whether the pair pass keeps gradients between evaluations (a Riemann solver with the
+    /// MUSCL reconstruction).
+    fn muscl(&self) -> bool {
+        self.cfg.tvd && self.cfg.riemann != crate::io::options::RiemannSolver::None
     }
 
     /// Reads what [`Core::save`] wrote, over a core set up for the same case, and rebuilds
@@ -254,6 +286,14 @@ impl<const D: usize> Core<D> {
         dm.xtrash = r.f64("xtrash")?;
         dm.lost = r.usize("lost")?;
         dm.lost_floor = r.usize("lost through the floor")?;
+        if self.muscl() {
+            self.s.grad_rho = r.vecs("density gradients", None)?;
+            self.s.grad_v = r.mats("velocity gradients", None)?;
+        }
+        if !self.walls.is_empty() {
+            let nb = self.s.nb;
+            self.walls.update(&self.s.x, 0..nb, &self.domain.periodic);
+        }
         if !self.lists.x0.is_empty() {
             let radius = 2.0 * self.cfg.h + SKIN * self.cfg.h;
             self.lists.nl = neighbours::build(
@@ -279,6 +319,14 @@ impl<const D: usize> Core<D> {
             0
         } else {
             self.s.nb
+        }
+    }
+
+    /// Recomputes the repulsive-wall frames of the boundary particles in `range` from their
+    /// current positions (a no-op for dynamic boundaries). SPHysics: `updateNormals_2D`.
+    pub fn update_walls(&mut self, range: std::ops::Range<usize>) {
+        if !self.walls.is_empty() {
+            self.walls.update(&self.s.x, range, &self.domain.periodic);
         }
     }
 
@@ -325,9 +373,12 @@ impl<const D: usize> Core<D> {
         self.check_limits()?;
         self.refresh_lists();
         self.sync_walls();
-        let (vd, pairs) = self
-            .phys
-            .forces(&mut self.s, &self.lists.nl, &self.domain.periodic);
+        let (vd, pairs) = self.phys.forces(
+            &mut self.s,
+            &self.lists.nl,
+            &self.domain.periodic,
+            &self.walls,
+        );
         self.facts.interactions += pairs;
         self.facts.evaluations += 1;
         if vd > self.facts.visc_dt {

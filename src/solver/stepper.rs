@@ -18,11 +18,22 @@ pub fn integrator<const D: usize>(core: &Core<D>) -> Box<dyn Integrator<D>> {
     }
 }
 
-/// The stage hooks a run's configuration asks for, in calling order: the roughness drag
-/// after each force evaluation, particle shifting after each step.
+/// The stage hooks a run's configuration asks for, in calling order: the moving objects at
+/// the end of each step in SPHysics' order (gate, paddle, wedge), the roughness drag after
+/// each force evaluation, particle shifting after each step.
 pub fn hooks<const D: usize>(core: &Core<D>) -> Hooks<D> {
     let cfg = &core.cfg;
     let mut hooks = Hooks::new();
+    let objects = &cfg.objects;
+    if let Some(g) = &objects.gate {
+        hooks.push(Box::new(super::objects::Gate::new(g, core)));
+    }
+    if let Some(p) = &objects.paddle {
+        hooks.push(Box::new(super::objects::Paddle::new(p, core)));
+    }
+    if let Some(w) = &objects.wedge {
+        hooks.push(Box::new(super::objects::Wedge::new(w, core)));
+    }
     if let Some(r) = &cfg.rough {
         if let Some(drag) = r.drag {
             hooks.push(Box::new(crate::rough::drag::Drag::new(drag, r.block.width)));
@@ -63,12 +74,12 @@ impl<const D: usize> Stepper<D> {
         self.hooks.names()
     }
 
-    /// Writes the core and the integrator's history into a checkpoint (the hooks keep no
-    /// state between steps).
+    /// Writes the core, the integrator's history and the hooks' state into a checkpoint.
     pub fn save(&self, w: &mut Writer) {
         self.core.save(w);
         w.str(self.integrator.name());
         self.integrator.save(w);
+        self.hooks.save(w);
     }
 
     /// Reads what [`Stepper::save`] wrote, over a stepper set up for the same case.
@@ -79,12 +90,14 @@ impl<const D: usize> Stepper<D> {
             return Err(r.error("integrator", self.integrator.name(), name));
         }
         let n = self.core.s.len();
-        self.integrator.load(r, n)
+        self.integrator.load(r, n)?;
+        self.hooks.load(r)
     }
 
-    /// One step of length `dt`: the integrator, then the hooks after the step. Returns the
-    /// time step of the next step.
-    pub fn step(&mut self, dt: f64) -> Result<f64> {
+    /// One step of length `dt` from the time `time`: the integrator, then the hooks after
+    /// the step. Returns the time step of the next step.
+    pub fn step(&mut self, time: f64, dt: f64) -> Result<f64> {
+        self.core.time = time;
         let next = self.integrator.step(&mut self.core, &mut self.hooks, dt)?;
         self.hooks.after_update(&mut self.core, Update::Step, dt)?;
         Ok(next)

@@ -65,6 +65,7 @@ pub fn generate_into(
     let dir = std::env::temp_dir().join(format!("sphysics_{tag}_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     g.write(&dir).unwrap();
+    sphysics::app::generate::motion_files(&case, &dir).unwrap_or_else(|e| panic!("{e}"));
     (g, dir)
 }
 

@@ -12,12 +12,39 @@
 //! unless a boundary particle is clamped in that frame), clamped at ρ0 without memory; set
 //! before every force evaluation and every output ([`fluid_sums`]).
 
+pub mod repulsive;
+
 use super::kernel::Kernel;
 use super::neighbours::{Neighbours, Periodic};
 use super::State;
 use rayon::prelude::*;
 
 pub use crate::io::options::WallDensity;
+pub use repulsive::{WallConsts, Walls};
+
+/// The boundary model as a type parameter of the force pass (a per-pair option): what a pair
+/// of a fluid and a boundary particle computes. SPHysics: `iBC`.
+pub trait Model: Send + Sync + 'static {
+    /// Fluid–wall pairs get the repulsive force and the wall viscosity only, and boundary
+    /// particles get no rates (docs/solver/pair-terms.md §1).
+    const REPULSIVE: bool;
+    /// Fluid–fluid pairs use the Parshikov Riemann star state ([`crate::solver::riemann`]).
+    const PARSHIKOV: bool = false;
+}
+
+/// Dynamic boundary particles (DBC): full SPH particles in the pair sweep. SPHysics: `iBC` = 2.
+pub struct Dynamic;
+
+impl Model for Dynamic {
+    const REPULSIVE: bool = false;
+}
+
+/// Repulsive-force walls ([`repulsive`]). SPHysics: `iBC` = 1.
+pub struct Repulsive;
+
+impl Model for Repulsive {
+    const REPULSIVE: bool = true;
+}
 
 /// Σ_f m_f W(|x_a − x_f|) over the active fluid neighbours f of every boundary particle a
 /// (`0..nb`), the fixed part of a boundary particle's continuity integral. Gather form, one

@@ -87,7 +87,8 @@ impl<const D: usize> Integrator<D> for PredictorCorrector<D> {
             s.x[a] = 2.0 * s.x[a] - o.x[a];
             s.v[a] = 2.0 * s.v[a] - o.v[a];
         }
-        hooks.after_update(core, Update::Corrector, dt)?;
+        // SPHysics moves its objects with the dt just computed for the next step.
+        hooks.after_update(core, Update::Corrector, f64::from(next_dt as f32))?;
         Ok(next_dt)
     }
 
