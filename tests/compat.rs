@@ -9,7 +9,9 @@ use sphysics::app::compat::{render, run_suite, Stage, SuiteOptions, Verdict};
 use sphysics::post::diff::ToleranceFile;
 use std::path::Path;
 
-fn suite(only: &[&str], stages: Vec<Stage>) -> Vec<sphysics::app::compat::Row> {
+/// The suite over the cases named in `only` (all when empty), in a work folder of its own
+/// per test (`tag`): the tests run in parallel.
+fn suite(tag: &str, only: &[&str], stages: Vec<Stage>) -> Vec<sphysics::app::compat::Row> {
     let tol = ToleranceFile::parse(
         Path::new("compat/tolerances.toml"),
         sphysics::post::diff::DEFAULT_TOLERANCES,
@@ -20,7 +22,8 @@ fn suite(only: &[&str], stages: Vec<Stage>) -> Vec<sphysics::app::compat::Row> {
             fixtures: common::fixtures(),
             stages,
             only: only.iter().map(|s| s.to_string()).collect(),
-            work: std::env::temp_dir().join(format!("sphysics_compat_test_{}", std::process::id())),
+            work: std::env::temp_dir()
+                .join(format!("sphysics_compat_test_{tag}_{}", std::process::id())),
             tolerances: tol,
         },
         |_| {},
@@ -33,12 +36,15 @@ fn every_fixture_case_passes_gen_early_and_mid_or_says_why_not() {
     // The whole cheap suite (about 40 s): every generator output and every early, mid and
     // early35 run of the fixtures.
     let rows = suite(
+        "all",
         &[],
         vec![Stage::Gen, Stage::Early, Stage::Mid, Stage::Early35],
     );
     let md = render(&rows, "# test\n");
     for case in [
         "Case1",
+        "Case2",
+        "Case3",
         "options/BASE",
         "options/K1",
         "options/P1",
@@ -75,7 +81,8 @@ fn every_fixture_case_passes_gen_early_and_mid_or_says_why_not() {
 #[test]
 fn unsupported_cases_are_listed_with_their_reason() {
     let rows = suite(
-        &["Case2", "Case4", "options/E3"],
+        "unsupported",
+        &["Case4", "Case6", "Case7", "options/E3"],
         vec![Stage::Gen, Stage::Early],
     );
     let md = render(&rows, "");
@@ -89,7 +96,11 @@ fn unsupported_cases_are_listed_with_their_reason() {
             .unwrap_or_else(|| panic!("no {case} row\n{md}"))
     };
     assert!(
-        reason("Case2", Stage::Early).contains("moving boundaries"),
+        reason("Case6", Stage::Early).contains("floating bodies"),
+        "{md}"
+    );
+    assert!(
+        reason("Case7", Stage::Early).contains("conservative (Vila)"),
         "{md}"
     );
     assert!(
@@ -100,9 +111,9 @@ fn unsupported_cases_are_listed_with_their_reason() {
         reason("options/E3", Stage::Early).contains("morris-sound-speed"),
         "{md}"
     );
-    // Case 2's generator output is still compared, and identical.
+    // Case 6's generator output is still compared, and identical.
     assert!(rows
         .iter()
-        .any(|r| r.case == "Case2" && r.stage == Stage::Gen && r.verdict == Verdict::Pass));
+        .any(|r| r.case == "Case6" && r.stage == Stage::Gen && r.verdict == Verdict::Pass));
     assert!(md.contains("not run: "), "{md}");
 }

@@ -41,7 +41,10 @@ fn run_case(name: &str) -> (PathBuf, Particles, Indat, f64) {
     for _ in 0..STEPS - 1 {
         t += d.dt;
     }
-    (dir, g.particles, d, f64::from(t))
+    // The particle file as written (the masses as the run read them).
+    let ipart = Particles::read(&dir.join("IPART"), None).unwrap();
+    assert_eq!(ipart.len(), g.particles.len());
+    (dir, ipart, d, f64::from(t))
 }
 
 fn check_mass(name: &str, ipart: &Particles, end: &Particles) {

@@ -83,7 +83,7 @@ pub fn motion_files(case: &Case, dir: &Path) -> Result<()> {
         .collect();
     if wedge {
         // The generator does not need the trajectory: without it the solver says so.
-        let name = crate::solver::objects::wedge::TRAJECTORY.to_string();
+        let name = crate::solver::objects::spec::TRAJECTORY.to_string();
         wanted.push((name, None, false));
     }
     let beside = case.source.parent().unwrap_or(Path::new("."));

@@ -17,7 +17,7 @@ use crate::io::options::{
 use crate::io::Dim;
 use crate::rough::mixing::MixingLength;
 use crate::rough::roughness::Roughness;
-use crate::solver::objects::Objects;
+use crate::solver::objects::spec::Objects;
 use crate::solver::shifting::Shifting;
 use std::path::{Path, PathBuf};
 

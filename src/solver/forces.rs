@@ -307,7 +307,10 @@ fn pair_rates<
                         r.acc += (pa.vol * wc.visc_wall * d.dot(&g) / (r2 + eta2)) * dv;
                         return;
                     }
-                    if B::PARSHIKOV {
+                    let m_b = q.m;
+                    let gdv = g.dot(&dv);
+                    // The pressure term's factor, the continuity term and the pressure work.
+                    let (p_v, drho, work) = if B::PARSHIKOV {
                         // The star state along e = (x_b − x_a)/r, left = a, right = b.
                         let e = -d / dist;
                         let (mut rl, mut rr) = (pa.rho, q.rho);
@@ -335,43 +338,18 @@ fn pair_rates<
                             Side { rho, u, p, c }
                         };
                         let (us, ps) = riemann::star(side(rl, ul, &pa), side(rr, ur, q), &rk);
-                        let m_b = q.m;
                         let f = 2.0 * ps / (pa.rho * q.rho);
-                        r.acc -= (m_b * f) * g;
-                        let tau_b = rec.tau();
-                        let pair = Pair {
-                            dv,
-                            rab: d,
-                            r2,
-                            g,
-                            rho: [pa.rho, q.rho],
-                            c_bar: 0.5 * (pa.c + q.c),
-                            dot,
-                            m_b,
-                        };
-                        let (va, term2) = visc.pair(&pair, [&tau_a, &tau_b]);
-                        r.acc += va;
                         // (u* e − v_a)·g: the star velocity relative to a.
                         let rel = (us * e - pa.v).dot(&g);
-                        r.rdot -= 2.0 * pa.rho * q.vol * rel;
-                        r.tedot += m_b * (term2 - f * rel);
-                        let rho_bar = 0.5 * (pa.rho + q.rho);
-                        r.ux -= (m_b * w / rho_bar) * dv;
-                        if C::CODE == 1 {
-                            r.shepard += w * q.vol;
+                        (f, -(2.0 * pa.rho * q.vol * rel), -f * rel)
+                    } else {
+                        let mut p_v = pa.pr + q.pr;
+                        if let Some(wdp) = tensile {
+                            let f = (w / wdp).powi(4);
+                            p_v += (ra + tensile_r(q.p, q.pr)) * f;
                         }
-                        if V::SPS || rk.tvd {
-                            r.grad -= q.vol * dv * g.transpose();
-                            r.grad_rho -= q.vol * (pa.rho - q.rho) * g;
-                        }
-                        return;
-                    }
-                    let mut p_v = pa.pr + q.pr;
-                    if let Some(wdp) = tensile {
-                        let f = (w / wdp).powi(4);
-                        p_v += (ra + tensile_r(q.p, q.pr)) * f;
-                    }
-                    let m_b = q.m;
+                        (p_v, m_b * gdv, 0.5 * p_v * gdv)
+                    };
                     r.acc -= m_b * p_v * g;
                     let tau_b = rec.tau();
                     let pair = Pair {
@@ -386,16 +364,18 @@ fn pair_rates<
                     };
                     let (va, term2) = visc.pair(&pair, [&tau_a, &tau_b]);
                     r.acc += va;
-                    let gdv = g.dot(&dv);
-                    r.tedot += m_b * (0.5 * p_v * gdv + term2);
-                    r.rdot += m_b * gdv;
+                    r.tedot += m_b * (work + term2);
+                    r.rdot += drho;
                     let rho_bar = 0.5 * (pa.rho + q.rho);
                     r.ux -= (m_b * w / rho_bar) * dv;
                     if C::CODE == 1 && b >= nb {
                         r.shepard += w * q.vol;
                     }
-                    if V::SPS {
+                    if V::SPS || (B::PARSHIKOV && rk.tvd) {
                         r.grad -= q.vol * dv * g.transpose();
+                    }
+                    if B::PARSHIKOV && rk.tvd {
+                        r.grad_rho -= q.vol * (pa.rho - q.rho) * g;
                     }
                 },
             );

@@ -76,6 +76,20 @@ impl<const D: usize> Domain<D> {
         }
     }
 
+    /// Moves a position outside the container on a periodic axis in by one period.
+    fn wrap(&self, x: &mut SVector<f64, D>) {
+        for k in 0..D - 1 {
+            let l = self.periodic.length[k];
+            if l > 0.0 {
+                if x[k] > self.max[k] {
+                    x[k] -= l;
+                } else if x[k] < self.min[k] {
+                    x[k] += l;
+                }
+            }
+        }
+    }
+
     /// Parks the active fluid particles that left the container (at (xtrash, 0), at rest)
     /// and wraps the periodic ones; the parked indices are appended to `parked` (their
     /// integrator history is cleared by the integrator). Errors, as SPHysics stops, when
@@ -116,30 +130,12 @@ impl<const D: usize> Domain<D> {
                 s.v[a] = SVector::zeros();
                 parked.push(a);
             } else if wrap {
-                for k in 0..vert {
-                    let l = self.periodic.length[k];
-                    if l > 0.0 {
-                        if s.x[a][k] > self.max[k] {
-                            s.x[a][k] -= l;
-                        } else if s.x[a][k] < self.min[k] {
-                            s.x[a][k] += l;
-                        }
-                    }
-                }
+                self.wrap(&mut s.x[a]);
             }
         }
         // Moving boundary particles (gates, paddles, wedges) wrap too in periodic runs.
         for a in s.nbf..s.nb {
-            for k in 0..D - 1 {
-                let l = self.periodic.length[k];
-                if l > 0.0 {
-                    if s.x[a][k] > self.max[k] {
-                        s.x[a][k] -= l;
-                    } else if s.x[a][k] < self.min[k] {
-                        s.x[a][k] += l;
-                    }
-                }
-            }
+            self.wrap(&mut s.x[a]);
         }
         if let (true, Some((a, x, floor))) = (ncases >= MAX_LOST_AT_ONCE, first) {
             let at: Vec<String> = x.iter().map(|c| format!("{c:.6}")).collect();

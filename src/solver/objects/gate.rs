@@ -2,50 +2,12 @@
 //! start time on, moves with a constant velocity, its vertical position capped at the top of
 //! the initial domain. SPHysics: `movingGate_2D`, the `gate` file.
 
-use super::moving_range;
-use crate::error::{Error, Location, Result};
-use crate::io::gate::GateBlock;
+use super::spec::GateSpec;
+use crate::error::Result;
 use crate::solver::hooks::{Hook, Update};
 use crate::solver::step::Core;
 use nalgebra::SVector;
 use std::ops::Range;
-use std::path::Path;
-
-/// A gate as the `gate` file gives it.
-#[derive(Debug, Clone, PartialEq)]
-pub struct GateSpec {
-    /// The gate's boundary particles (0-based). SPHysics: `ngate_ini..ngate_end`.
-    pub range: Range<usize>,
-    /// Velocity (x, y, z; y = 0 in 2D) (m/s). SPHysics: `VXgate, VYgate, VZgate`.
-    pub velocity: [f64; 3],
-    /// Start of the motion (s). SPHysics: `tgate`.
-    pub start: f64,
-}
-
-impl GateSpec {
-    /// The gate of block `b` of the file `file`, for `dim` = 2 or 3.
-    pub fn of(b: &GateBlock, file: &Path, nb: usize, nbf: usize, dim: usize) -> Result<Self> {
-        let range = moving_range(file, "gate", b.ngate_ini, b.ngate_end, nb, nbf)?;
-        let v: Vec<f64> = b.velocity.iter().map(|&x| f64::from(x)).collect();
-        let velocity = match (dim, v.len()) {
-            (2, 2) => [v[0], 0.0, v[1]],
-            (3, 3) => [v[0], v[1], v[2]],
-            _ => {
-                return Err(Error::parse(
-                    Location::new(file, 4),
-                    "gate velocity",
-                    format!("{dim} components in a {dim}D case"),
-                    v.len().to_string(),
-                ))
-            }
-        };
-        Ok(Self {
-            range,
-            velocity,
-            start: f64::from(b.tgate),
-        })
-    }
-}
 
 /// The gate of a run.
 #[derive(Debug, Clone)]

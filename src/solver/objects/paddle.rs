@@ -4,124 +4,13 @@
 //! frames of the moving boundary particles are recomputed after each update.
 //! SPHysics: `movingPaddle_2D`, the `wavemaker` file and its `paddle_fileName`.
 
-use super::moving_range;
-use crate::error::{Error, Location, Result};
-use crate::io::paddle::PaddleMotion;
-use crate::io::wavemaker::Paddle as PaddleFile;
+use super::spec::{Motion, PaddleSpec, Wave};
+use crate::error::Result;
 use crate::solver::checkpoint::{Reader, Writer};
 use crate::solver::hooks::{Hook, Update};
 use crate::solver::step::Core;
 use std::f64::consts::PI;
 use std::ops::Range;
-use std::path::Path;
-
-/// One wave component of a piston. SPHysics: `A_wavemaker`, `Period`, `twinitial`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Wave {
-    /// Amplitude (m). SPHysics: `A_wavemaker`.
-    pub amplitude: f64,
-    /// Period (s). SPHysics: `Period`.
-    pub period: f64,
-    /// Start time of the component (s). SPHysics: `twinitial`.
-    pub start: f64,
-}
-
-/// How a paddle moves. SPHysics: `i_paddleType`.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Motion {
-    /// Piston (type 1): x = x_ini + A sin(2πt/T) for one component; several components are
-    /// blended in turn by tanh (index 0 an empty component, the last repeated at 100 tmax).
-    Piston(Vec<Wave>),
-    /// Piston-flap (type 2) hinged `flap_length` below the bed, centred at `centre`.
-    Flap {
-        /// SPHysics: `X_PaddleCentre`.
-        centre: f64,
-        /// SPHysics: `paddle_SWL`.
-        swl: f64,
-        /// SPHysics: `flap_length`.
-        flap_length: f64,
-        /// SPHysics: `stroke`.
-        stroke: f64,
-        /// 2π/T of the first component.
-        omega: f64,
-    },
-    /// Tabulated motion (type 3): x and u interpolated in the table.
-    Table(PaddleMotion),
-}
-
-/// A paddle as the `wavemaker` file gives it.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PaddleSpec {
-    /// The paddle's boundary particles (0-based). SPHysics: `nwavemaker_ini..nwavemaker_end`.
-    pub range: Range<usize>,
-    /// Its motion.
-    pub motion: Motion,
-}
-
-impl PaddleSpec {
-    /// The paddle `p` of `file`; a tabulated motion is read from its file in `dir`.
-    pub fn of(p: &PaddleFile, file: &Path, dir: &Path, nb: usize, nbf: usize) -> Result<Self> {
-        let range = moving_range(
-            file,
-            "wavemaker",
-            p.nwavemaker_ini,
-            p.nwavemaker_end,
-            nb,
-            nbf,
-        )?;
-        let waves: Vec<Wave> = p
-            .frequencies
-            .iter()
-            .map(|f| Wave {
-                amplitude: f64::from(f.amplitude),
-                period: f64::from(f.period),
-                start: f64::from(f.twinitial),
-            })
-            .collect();
-        let first = waves.first().copied();
-        let motion = match (p.i_paddle_type, first) {
-            (1, Some(_)) => Motion::Piston(waves),
-            (2, Some(w)) if w.period > 0.0 => Motion::Flap {
-                centre: f64::from(p.x_paddle_centre),
-                swl: f64::from(p.paddle_swl),
-                flap_length: f64::from(p.flap_length),
-                stroke: f64::from(p.stroke),
-                omega: 2.0 * PI / w.period,
-            },
-            (3, _) => {
-                let name = p.paddle_file_name.trim();
-                let path = dir.join(name);
-                if !path.exists() {
-                    return Err(Error::parse(
-                        Location::new(file, 10),
-                        "wavemaker paddle_fileName",
-                        format!("a paddle motion file in the run folder {}", dir.display()),
-                        name.to_string(),
-                    ));
-                }
-                let m = PaddleMotion::read(&path)?;
-                if m.t.is_empty() {
-                    return Err(Error::parse(
-                        Location::new(&path, 1),
-                        "paddle motion",
-                        "at least one row t x u",
-                        "no rows".to_string(),
-                    ));
-                }
-                Motion::Table(m)
-            }
-            (t, _) => {
-                return Err(Error::parse(
-                    Location::new(file, 2),
-                    "wavemaker i_paddleType",
-                    "1 (piston) or 2 (piston-flap) with a frequency of period > 0, or 3 (file)",
-                    t.to_string(),
-                ))
-            }
-        };
-        Ok(Self { range, motion })
-    }
-}
 
 /// The paddle of a run.
 #[derive(Debug, Clone)]

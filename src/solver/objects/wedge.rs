@@ -2,50 +2,10 @@
 //! moving boundary particle follows the measured trajectory of `Benchmark_4_run30.txt` down
 //! the beach slope. SPHysics: `movingWedge_2D`, `Tsunami_Landslide.txt`.
 
-use crate::error::{Error, Location, Result};
-use crate::io::wedge::WedgeMotion;
+use super::spec::WedgeSpec;
+use crate::error::Result;
 use crate::solver::hooks::{Hook, Update};
 use crate::solver::step::Core;
-use std::ops::Range;
-use std::path::Path;
-
-/// The file of the measured wedge trajectory, read from the run folder.
-pub const TRAJECTORY: &str = "Benchmark_4_run30.txt";
-
-/// A wedge: its trajectory (m) and the beach slope.
-#[derive(Debug, Clone, PartialEq)]
-pub struct WedgeSpec {
-    /// Times (s). SPHysics: `RBtime`.
-    pub t: Vec<f64>,
-    /// Displacements along x (m; the file's cm × 0.01). SPHysics: `RBxpos`.
-    pub x: Vec<f64>,
-    /// tan of the beach angle. SPHysics: `bslope`.
-    pub slope: f64,
-    /// The wedge's particles: every moving boundary particle.
-    pub range: Range<usize>,
-}
-
-impl WedgeSpec {
-    /// The wedge of the case in `dir`, on the beach of slope `slope`.
-    pub fn read(dir: &Path, slope: f64, nb: usize, nbf: usize) -> Result<Self> {
-        let path = dir.join(TRAJECTORY);
-        if !path.exists() {
-            return Err(Error::parse(
-                Location::new(dir.join("Tsunami_Landslide.txt"), 1),
-                "sliding wedge trajectory",
-                format!("{TRAJECTORY} in the run folder {}", dir.display()),
-                "no such file".to_string(),
-            ));
-        }
-        let m = WedgeMotion::read(&path)?;
-        Ok(Self {
-            x: m.x_cm.iter().map(|&c| c * f64::from(0.01f32)).collect(),
-            t: m.t,
-            slope,
-            range: nbf..nb,
-        })
-    }
-}
 
 /// The wedge of a run.
 #[derive(Debug, Clone)]
