@@ -150,7 +150,7 @@ fn moving_object_cases_short_runs_agree_with_the_fortran() {
     let mut bad = Vec::new();
     // Case 3's waves break after about 1.2 s: from there two runs of ours that differ by
     // rounding (the `time-f64` fix, 1e-7 relative) part by 5% in kinetic energy at 2.0 s
-    // (compat/RESULTS.md), so its energies are compared up to 1.0 s and its front throughout.
+    // (compat/TOLERANCES.md), so its energies are compared up to 1.0 s and its front throughout.
     for (case, until) in [("Case2", f64::INFINITY), ("Case3", 1.05)] {
         let root = common::fixtures().join("sphysics2d").join(case);
         bad.extend(compare_short_until(
