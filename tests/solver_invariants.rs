@@ -42,6 +42,18 @@ fn periodic_state(n: usize, dx: f64, seed: u64) -> State<2> {
     common::fluid_state(x, v, rho, m, p, 20.0)
 }
 
+/// Total linear momentum Σ m v.
+fn momentum(s: &State<2>) -> SVector<f64, 2> {
+    s.v.iter()
+        .zip(&s.m)
+        .fold(SVector::<f64, 2>::zeros(), |acc, (v, m)| acc + *m * v)
+}
+
+/// Σ m |v|, the scale momentum drifts are measured against.
+fn scale(s: &State<2>) -> f64 {
+    s.v.iter().zip(&s.m).map(|(v, m)| m * v.norm()).sum::<f64>()
+}
+
 #[test]
 fn periodic_box_conserves_momentum_over_1000_steps() {
     let (n, dx) = (24, 0.01);
@@ -64,12 +76,6 @@ fn periodic_box_conserves_momentum_over_1000_steps() {
         blin: 0.0,
         riemann: Default::default(),
     };
-    let momentum = |s: &State<2>| {
-        s.v.iter()
-            .zip(&s.m)
-            .fold(SVector::<f64, 2>::zeros(), |acc, (v, m)| acc + *m * v)
-    };
-    let scale = |s: &State<2>| s.v.iter().zip(&s.m).map(|(v, m)| m * v.norm()).sum::<f64>();
     let p0 = momentum(&s);
     let dt = 1e-5;
     let active = vec![true; s.len()];
@@ -152,12 +158,6 @@ fn parshikov_riemann_pairs_conserve_momentum() {
             tait: true,
         },
     };
-    let momentum = |s: &State<2>| {
-        s.v.iter()
-            .zip(&s.m)
-            .fold(SVector::<f64, 2>::zeros(), |acc, (v, m)| acc + *m * v)
-    };
-    let scale = |s: &State<2>| s.v.iter().zip(&s.m).map(|(v, m)| m * v.norm()).sum::<f64>();
     let p0 = momentum(&s);
     let dt = 1e-5;
     let active = vec![true; s.len()];
