@@ -541,6 +541,16 @@ impl RunConfig {
         self.boundary == Boundary::Dynamic
     }
 
+    /// The reference sound speed √(γB/ρ0). SPHysics: `cs0`.
+    pub fn cs0(&self) -> f64 {
+        (self.gamma * self.b / self.rho0).sqrt()
+    }
+
+    /// The Tait exponent as an integer, rounded as SPHysics does. SPHysics: `i_gamma`.
+    pub fn tait_gamma(&self) -> i32 {
+        self.gamma.round() as i32
+    }
+
     /// The SPS constants of the run ([`sps_constants`]).
     pub fn sps_constants(&self) -> (f64, f64) {
         sps_constants(self.spacing, self.dim)

@@ -80,12 +80,12 @@ pub enum EosModel {
 impl EosModel {
     /// The model of a run: c0 = √(γB/ρ0), the Tait exponent rounded as SPHysics does.
     pub fn of(cfg: &crate::solver::config::RunConfig) -> Self {
-        let cs0 = (cfg.gamma * cfg.b / cfg.rho0).sqrt();
+        let cs0 = cfg.cs0();
         match cfg.eos {
             crate::io::options::Eos::Tait => Self::Tait(Tait {
                 b: cfg.b,
                 rho0: cfg.rho0,
-                gamma: cfg.gamma.round() as i32,
+                gamma: cfg.tait_gamma(),
                 cs0,
             }),
             crate::io::options::Eos::Morris => Self::Morris(Morris {

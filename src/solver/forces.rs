@@ -40,8 +40,8 @@ impl PassConsts {
             riemann: RiemannConsts {
                 b: cfg.b,
                 rho0: cfg.rho0,
-                gamma: cfg.gamma.round() as i32,
-                cs0: (cfg.gamma * cfg.b / cfg.rho0).sqrt(),
+                gamma: cfg.tait_gamma(),
+                cs0: cfg.cs0(),
                 tvd: cfg.tvd,
                 beta: cfg.beta_lim,
                 tait: cfg.eos == crate::io::options::Eos::Tait,
@@ -238,15 +238,7 @@ fn pair_rates<
     let rk = pc.riemann;
     // MUSCL: the gradients of the previous force evaluation (none on the first).
     let muscl = B::PARSHIKOV && rk.tvd && !s.grad_v.is_empty();
-    let wc = walls.consts.unwrap_or(super::boundary::WallConsts {
-        h: 1.0,
-        h_swl: 1.0,
-        beta: 1.0,
-        cs0: 1.0,
-        visc_wall: 0.0,
-        g: 1.0,
-        eta2,
-    });
+    let visc_wall = walls.consts.visc_wall;
     let n = s.len();
     let near: Vec<R> = (0..n).into_par_iter().map(|a| R::of(s, a)).collect();
     let tensile = k.tensile_w();
@@ -303,8 +295,8 @@ fn pair_rates<
                     }
                     if B::REPULSIVE && b < nb {
                         let vert = D - 1;
-                        r.acc += walls.force(&wc, b, d, pa.x[vert], pa.v, pa.c, q.x[vert], q.v);
-                        r.acc += (pa.vol * wc.visc_wall * d.dot(&g) / (r2 + eta2)) * dv;
+                        r.acc += walls.force(b, d, pa.x[vert], pa.v, pa.c, q.x[vert], q.v);
+                        r.acc += (pa.vol * visc_wall * d.dot(&g) / (r2 + eta2)) * dv;
                         return;
                     }
                     let m_b = q.m;

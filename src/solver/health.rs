@@ -187,7 +187,7 @@ pub fn cause<const D: usize>(core: &Core<D>, dt: f32) -> String {
     let d = &cfg.indat;
     let g = f64::from(crate::constants::G);
     let h_swl = f64::from(d.h_swl);
-    let c0 = (cfg.gamma * cfg.b / cfg.rho0).sqrt();
+    let c0 = cfg.cs0();
     // 9.9 rather than 10: the recommended minimum coefficient itself, less REAL(4) rounding.
     if cfg.eos != Eos::IdealGas && h_swl > 0.0 && c0 < 9.9 * (g * h_swl).sqrt() {
         return format!(

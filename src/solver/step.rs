@@ -132,10 +132,9 @@ impl<const D: usize> Core<D> {
                     h: cfg.h,
                     h_swl: r.h_swl,
                     beta: r.coef / 10.0,
-                    cs0: (cfg.gamma * cfg.b / cfg.rho0).sqrt(),
+                    cs0: cfg.cs0(),
                     visc_wall: r.visc_wall,
                     g: f64::from(crate::constants::G),
-                    eta2: cfg.eta2,
                 };
                 Walls::new(&r.normals, &r.file, &s.x, cfg.nb, consts, &domain.periodic)?
             }

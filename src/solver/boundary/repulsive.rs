@@ -19,7 +19,7 @@ use std::path::Path;
 
 /// The constants of the wall force, from INDAT. SPHysics: `h`, `h_SWL`, `coef`, `cs0`,
 /// `visc_wall`, `grz`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WallConsts {
     /// Smoothing length. SPHysics: `h`.
     pub h: f64,
@@ -33,8 +33,6 @@ pub struct WallConsts {
     pub visc_wall: f64,
     /// |g| (9.81). SPHysics: `grz`.
     pub g: f64,
-    /// 0.01 h². SPHysics: `eta2`.
-    pub eta2: f64,
 }
 
 /// The frames of the boundary particles of a repulsive-wall run, one Vec per attribute
@@ -54,8 +52,8 @@ pub struct Walls<const D: usize> {
     /// 0-based i−1, i+1, j−1, j+1 neighbours (the j pair repeats the particle in 2D).
     /// SPHysics: `iBP_Pointer_Info(:,3..6)`.
     ptr: Vec<[usize; 4]>,
-    /// The force's constants.
-    pub consts: Option<WallConsts>,
+    /// The force's constants (all zero for dynamic boundaries).
+    pub consts: WallConsts,
 }
 
 impl<const D: usize> Walls<D> {
@@ -110,7 +108,7 @@ impl<const D: usize> Walls<D> {
             back: vec![[0.0; 2]; nb],
             fwd: vec![[0.0; 2]; nb],
             ptr,
-            consts: Some(consts),
+            consts,
         };
         w.update(x, 0..nb, per);
         Ok(w)
@@ -129,7 +127,7 @@ impl<const D: usize> Walls<D> {
         range: std::ops::Range<usize>,
         per: &Periodic<D>,
     ) {
-        let h = self.consts.map_or(0.0, |c| c.h);
+        let h = self.consts.h;
         for k in range {
             let [ib, if_, jb, jf] = self.ptr[k];
             let (ti, bi, fi) = axis(x, k, ib, if_, per, h);
@@ -171,7 +169,6 @@ impl<const D: usize> Walls<D> {
     #[allow(clippy::too_many_arguments)]
     pub fn force(
         &self,
-        c: &WallConsts,
         w: usize,
         d: SVector<f64, D>,
         xf_z: f64,
@@ -180,6 +177,7 @@ impl<const D: usize> Walls<D> {
         xw_z: f64,
         vw: SVector<f64, D>,
     ) -> SVector<f64, D> {
+        let c = &self.consts;
         let n = self.n[w];
         let psi = d.dot(&n);
         let q = psi / (2.0 * c.h);

@@ -98,9 +98,10 @@ impl<const D: usize> Hook<D> for Paddle {
         match &self.motion {
             Motion::Piston(w) if w.len() == 1 => {
                 let (a, om) = (w[0].amplitude, 2.0 * PI / w[0].period);
+                let (x, u) = (a * (om * t).sin(), om * a * (om * t).cos());
                 for k in self.range.clone() {
-                    core.s.x[k][0] = self.x_ini[k - start] + a * (om * t).sin();
-                    core.s.v[k][0] = om * a * (om * t).cos();
+                    core.s.x[k][0] = self.x_ini[k - start] + x;
+                    core.s.v[k][0] = u;
                 }
             }
             Motion::Piston(_) => {
@@ -117,10 +118,11 @@ impl<const D: usize> Hook<D> for Paddle {
                 stroke,
                 omega,
             } => {
+                let (cos, sin) = ((omega * t).cos(), (omega * t).sin());
                 for k in self.range.clone() {
                     let zf = 1.0 + (core.s.x[k][D - 1] - swl) / (swl + flap_length);
-                    core.s.x[k][0] = centre + zf * 0.5 * stroke * (omega * t).cos();
-                    core.s.v[k][0] = -omega * zf * 0.5 * stroke * (omega * t).sin();
+                    core.s.x[k][0] = centre + zf * 0.5 * stroke * cos;
+                    core.s.v[k][0] = -omega * zf * 0.5 * stroke * sin;
                 }
             }
             Motion::Table(m) => {
