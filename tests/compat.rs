@@ -96,7 +96,7 @@ fn unsupported_cases_are_listed_with_their_reason() {
             .unwrap_or_else(|| panic!("no {case} row\n{md}"))
     };
     assert!(
-        reason("Case6", Stage::Early).contains("floating bodies"),
+        reason("Case6", Stage::Early).contains("conservative (Vila)"),
         "{md}"
     );
     assert!(

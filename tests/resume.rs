@@ -19,7 +19,15 @@ fn outputs(dir: &Path) -> Vec<String> {
         .filter(|n| {
             n.starts_with("PART_")
                 || n.starts_with("DETPART_")
-                || ["EPART", "DT", "ENERGY", "RESTART", "FLUME_FORCES"].contains(&n.as_str())
+                || [
+                    "EPART",
+                    "DT",
+                    "ENERGY",
+                    "RESTART",
+                    "FLUME_FORCES",
+                    "Floating_Bodies.RESTART",
+                ]
+                .contains(&n.as_str())
         })
         .collect();
     v.sort();
@@ -147,6 +155,45 @@ fn the_rough_flume_resumes_with_its_force_balance() {
     same_outputs(&full, &part);
     let _ = std::fs::remove_dir_all(&full);
     let _ = std::fs::remove_dir_all(&part);
+}
+
+#[test]
+fn a_floating_body_resumes_to_the_identical_files() {
+    // The bodies' centre, velocity, orientation and rotation rate cross the checkpoint
+    // (docs/solver/floating-bodies.md §4), with the symplectic scheme and the predictor–corrector.
+    let case = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/floating_tank.txt");
+    for algorithm in [3, 1] {
+        let tag = format!("resume_floating_{algorithm}");
+        let (_, full) = common::generate_into(&case, sphysics::io::Dim::Two, &tag);
+        let mut d = Indat::read(&full.join("INDAT")).unwrap();
+        d.i_algorithm = algorithm;
+        d.tmax = 0.03;
+        d.out = 0.01;
+        d.write(&full.join("INDAT")).unwrap();
+        let part = full.with_extension("part");
+        copy_dir(&full, &part);
+        run(&RunOptions {
+            dir: full.clone(),
+            ..Default::default()
+        })
+        .unwrap();
+        run(&RunOptions {
+            dir: part.clone(),
+            max_steps: Some(77),
+            ..Default::default()
+        })
+        .unwrap();
+        run(&RunOptions {
+            dir: part.clone(),
+            resume: true,
+            ..Default::default()
+        })
+        .unwrap();
+        assert!(outputs(&full).contains(&"Floating_Bodies.RESTART".to_string()));
+        same_outputs(&full, &part);
+        let _ = std::fs::remove_dir_all(&full);
+        let _ = std::fs::remove_dir_all(&part);
+    }
 }
 
 #[test]

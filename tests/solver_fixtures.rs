@@ -218,8 +218,9 @@ fn case3_repulsive_walls_and_flap_early_match_the_fortran() {
 }
 
 #[test]
-fn floating_bodies_are_refused_rather_than_run_as_fixed_walls() {
-    // Case 6's floating box (particles after nbfm) would be silently wrong as a fixed wall.
+fn case6_is_refused_for_its_riemann_solver_not_for_its_bodies() {
+    // Case 6's floating boxes are simulated (docs/solver/floating-bodies.md); its conservative
+    // (Vila) Riemann solver is not yet, and the refusal names that record.
     let root = common::fixtures().join("sphysics2d/Case6");
     let dir = generate(&root.join("case/Case6_early.txt"), "Case6_refuse");
     let e = run(&RunOptions {
@@ -229,7 +230,7 @@ fn floating_bodies_are_refused_rather_than_run_as_fixed_walls() {
     .unwrap_err()
     .to_string();
     assert!(
-        e.contains("Floating_Bodies.txt:1") && e.contains("floating bodies"),
+        e.contains("INDAT:41") && e.contains("conservative (Vila)"),
         "{e}"
     );
     let _ = std::fs::remove_dir_all(&dir);

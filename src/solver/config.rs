@@ -378,6 +378,17 @@ impl RunConfig {
         let nb = d.nb.max(0) as usize;
         let nbf = d.nbf.max(0) as usize;
         let objects = Objects::read(dir, nb, nbf, dim)?;
+        if objects.floating.is_some() && matches!(algorithm, Algorithm::Verlet | Algorithm::Beeman)
+        {
+            return Err(Error::Unsupported {
+                location: Location::new(file, 2),
+                message: format!(
+                    "floating bodies are moved with the predictor-corrector (1) or symplectic \
+                     (3) integrator; this case asks for i_algorithm = {}",
+                    d.i_algorithm
+                ),
+            });
+        }
         let repulsive = if boundary == Boundary::Repulsive {
             let nfile = dir.join("NORMALS.init");
             if !nfile.exists() {

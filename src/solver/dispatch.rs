@@ -15,7 +15,7 @@ use super::shifting::{self, Shift, Shifting};
 use super::viscosity::{Artificial, Laminar, LaminarMixingSps, LaminarSps, Viscosity};
 use super::State;
 use crate::io::options::{self, Kernel as KernelKind, KernelCorrection};
-use nalgebra::SMatrix;
+use nalgebra::{SMatrix, SVector};
 use std::marker::PhantomData;
 
 /// The per-pass physics of a case: force evaluation and density filters.
@@ -29,6 +29,18 @@ pub trait Physics<const D: usize>: Send + Sync {
         per: &Periodic<D>,
         walls: &Walls<D>,
     ) -> (f64, u64);
+    /// The force each boundary particle in `range` gets back from its fluid neighbours
+    /// through the repulsive wall force and the wall viscosity (the reaction to what the force
+    /// pass gives the fluid): the forces on floating bodies with repulsive walls
+    /// ([`forces::wall_reactions`]).
+    fn wall_reactions(
+        &self,
+        s: &State<D>,
+        nl: &Neighbours,
+        per: &Periodic<D>,
+        walls: &Walls<D>,
+        range: std::ops::Range<usize>,
+    ) -> Vec<SVector<f64, D>>;
     /// Shepard filter.
     fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>);
     /// MLS filter.
@@ -89,6 +101,16 @@ impl<K: Kernel, C: Correction<D>, V: Viscosity<D> + Gathered<D>, B: Model, const
         forces::pass::<K, C, V, B, D>(
             s, nl, &self.k, &self.visc, per, &kgc, &self.pc, self.eta2, walls,
         )
+    }
+    fn wall_reactions(
+        &self,
+        s: &State<D>,
+        nl: &Neighbours,
+        per: &Periodic<D>,
+        walls: &Walls<D>,
+        range: std::ops::Range<usize>,
+    ) -> Vec<SVector<f64, D>> {
+        forces::wall_reactions::<K, C, D>(s, nl, &self.k, per, walls, self.eta2, range)
     }
     fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) {
         filter::shepard(s, nl, &self.k, per);

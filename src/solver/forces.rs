@@ -438,6 +438,50 @@ fn finish<K: Kernel, C: Correction<D>, V: Viscosity<D>, B: Model, const D: usize
     (visc_dt, pairs)
 }
 
+/// The force each boundary particle `w` in `range` gets from its active fluid neighbours f:
+/// −Σ_f m_f (a_wall + a_visc), the fluid's repulsive wall acceleration and wall viscosity of
+/// the pair pass evaluated from the same values, so that action and reaction cancel
+/// (docs/solver/floating-bodies.md §2). SPHysics: the `ax_k -= m_f f_MON` sums of
+/// `celij_BC_Monaghan_FloatingBodies_2D`.
+pub fn wall_reactions<K: Kernel, C: Correction<D>, const D: usize>(
+    s: &State<D>,
+    nl: &Neighbours,
+    k: &K,
+    per: &Periodic<D>,
+    walls: &Walls<D>,
+    eta2: f64,
+    range: std::ops::Range<usize>,
+) -> Vec<SVector<f64, D>> {
+    let kgc = if C::CODE == 2 {
+        kgc_matrices(s, nl, k, per)
+    } else {
+        Vec::new()
+    };
+    let identity = SMatrix::<f64, D, D>::identity();
+    let visc_wall = walls.consts.visc_wall;
+    let vert = D - 1;
+    range
+        .into_par_iter()
+        .map(|w| {
+            let mut f = SVector::<f64, D>::zeros();
+            nl.each_within(w, &s.x, per, k.support2(), s.nb, |a, d_wa, r2| {
+                if s.iflag[a] == 0 {
+                    return;
+                }
+                let d = -d_wa;
+                let la = if kgc.is_empty() { &identity } else { &kgc[a] };
+                let (_, fr) = k.wf(r2.sqrt());
+                let g = C::grad(la, fr * d);
+                let dv = s.v[a] - s.v[w];
+                let acc = walls.force(w, d, s.x[a][vert], s.v[a], s.c[a], s.x[w][vert], s.v[w])
+                    + (s.vol[a] * visc_wall * d.dot(&g) / (r2 + eta2)) * dv;
+                f -= s.m[a] * acc;
+            });
+            f
+        })
+        .collect()
+}
+
 /// Velocity gradients ∂u_i/∂x_j = −Σ_b V_b (v_a − v_b)_i (∇_a W)_j of the active fluid, with
 /// the pass's kernel correction (zeros for boundary and parked particles): the gradients the
 /// SPS stress of the force pass is built from, for post-processing a saved state.

@@ -18,6 +18,7 @@ use super::checkpoint::{Reader, Writer};
 use super::shifting::{self, Shifting};
 use super::step::Core;
 use crate::error::Result;
+use nalgebra::Vector3;
 
 /// Where in a step an update hook runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -49,6 +50,12 @@ pub trait Hook<const D: usize>: Send {
     /// [`Core::time`] the time at the start of the step.
     fn after_update(&mut self, _core: &mut Core<D>, _at: Update, _dt: f64) -> Result<()> {
         Ok(())
+    }
+
+    /// The linear momentum the hook's objects carry outside the particle state, in three
+    /// components (2D: x, 0, z): the floating bodies' Σ M U. None by default.
+    fn momentum(&self) -> Option<Vector3<f64>> {
+        None
     }
 
     /// Writes the state the hook keeps between steps into a checkpoint (none by default).
@@ -88,6 +95,11 @@ impl<const D: usize> Hooks<D> {
             h.before_forces(core)?;
         }
         Ok(())
+    }
+
+    /// The sum of the hooks' [`Hook::momentum`].
+    pub fn momentum(&self) -> Vector3<f64> {
+        self.list.iter().filter_map(|h| h.momentum()).sum()
     }
 
     /// Calls every hook's [`Hook::after_forces`].

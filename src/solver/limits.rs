@@ -77,7 +77,7 @@ impl<const D: usize> Domain<D> {
     }
 
     /// Moves a position outside the container on a periodic axis in by one period.
-    fn wrap(&self, x: &mut SVector<f64, D>) {
+    pub fn wrap(&self, x: &mut SVector<f64, D>) {
         for k in 0..D - 1 {
             let l = self.periodic.length[k];
             if l > 0.0 {

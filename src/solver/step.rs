@@ -83,6 +83,9 @@ pub struct Core<const D: usize> {
     pub time: f64,
     /// The frames of repulsive walls (empty for dynamic boundaries).
     pub walls: Walls<D>,
+    /// The floating bodies' current state as Floating_Bodies.RESTART holds it (set by
+    /// [`crate::solver::objects::Floating`]; none without bodies).
+    pub floating: Option<crate::io::floating::FloatingBodies>,
 }
 
 /// A vector from the x, y, z columns of a particle file (y dropped in 2D).
@@ -164,6 +167,7 @@ impl<const D: usize> Core<D> {
             parked: Vec::new(),
             time: 0.0,
             walls,
+            floating: None,
         })
     }
 

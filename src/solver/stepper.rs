@@ -21,9 +21,12 @@ pub fn integrator<const D: usize>(core: &Core<D>) -> Box<dyn Integrator<D>> {
 /// The stage hooks a run's configuration asks for, in calling order: the moving objects at
 /// the end of each step in SPHysics' order (gate, paddle, wedge), the roughness drag after
 /// each force evaluation, particle shifting after each step.
-pub fn hooks<const D: usize>(core: &Core<D>) -> Hooks<D> {
-    let cfg = &core.cfg;
+pub fn hooks<const D: usize>(core: &mut Core<D>) -> Hooks<D> {
     let mut hooks = Hooks::new();
+    if let Some(f) = core.cfg.objects.floating.clone() {
+        hooks.push(Box::new(super::objects::Floating::new(&f, core)));
+    }
+    let cfg = &core.cfg;
     let objects = &cfg.objects;
     if let Some(g) = &objects.gate {
         hooks.push(Box::new(super::objects::Gate::new(g, core)));
@@ -56,10 +59,13 @@ pub struct Stepper<const D: usize> {
 
 impl<const D: usize> Stepper<D> {
     /// The step of the run on `core`: its integrator and hooks.
-    pub fn new(core: Core<D>) -> Self {
+    pub fn new(mut core: Core<D>) -> Self {
+        // The hooks first: floating bodies set their particles' initial velocities, which the
+        // integrator's saved state starts from.
+        let hooks = hooks(&mut core);
         Self {
             integrator: integrator(&core),
-            hooks: hooks(&core),
+            hooks,
             core,
         }
     }
@@ -67,6 +73,11 @@ impl<const D: usize> Stepper<D> {
     /// The integrator.
     pub fn integrator(&self) -> &dyn Integrator<D> {
         self.integrator.as_ref()
+    }
+
+    /// The linear momentum carried by the hooks' objects (floating bodies), three components.
+    pub fn objects_momentum(&self) -> nalgebra::Vector3<f64> {
+        self.hooks.momentum()
     }
 
     /// The hooks' names, in calling order.

@@ -6,11 +6,13 @@
 //! `Tsunami_Landslide.txt`, `Floating_Bodies.txt`) and the motion files they name.
 //! SPHysics: `movingObjects_2D`, `iopt_movingObject`.
 
+pub mod floating;
 pub mod gate;
 pub mod paddle;
 pub mod spec;
 pub mod wedge;
 
+pub use floating::Floating;
 pub use gate::Gate;
 pub use paddle::Paddle;
 pub use wedge::Wedge;

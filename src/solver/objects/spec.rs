@@ -23,6 +23,8 @@ pub struct Objects {
     pub paddle: Option<PaddleSpec>,
     /// The sliding wedge. SPHysics: `iopt_RaichlenWedge`.
     pub wedge: Option<WedgeSpec>,
+    /// The floating bodies. SPHysics: `iopt_FloatingBodies`.
+    pub floating: Option<FloatingSpec>,
 }
 
 /// A 1-based SPHysics particle range `ini..=end` as 0-based indices, checked against the
@@ -59,14 +61,7 @@ impl Objects {
         if fb.exists() {
             let f = FloatingBodies::read(&fb)?;
             if f.iopt_floating_bodies == 1 && (f.nbfm as usize) < nb {
-                return Err(Error::Unsupported {
-                    location: Location::new(&fb, 1),
-                    message: format!(
-                        "floating bodies (boundary particles {} to {nb}) are not simulated \
-                         yet; gates, paddles and the sliding wedge are",
-                        f.nbfm + 1
-                    ),
-                });
+                out.floating = Some(FloatingSpec::of(f, &fb, nb, nbf, dim)?);
             }
         }
         let gfile = dir.join("gate");
@@ -92,6 +87,7 @@ impl Objects {
         }
         let covered = |a: usize| {
             out.wedge.is_some()
+                || out.floating.as_ref().is_some_and(|f| f.first() <= a)
                 || out.gate.as_ref().is_some_and(|g| g.range.contains(&a))
                 || out.paddle.as_ref().is_some_and(|p| p.range.contains(&a))
         };
@@ -100,7 +96,7 @@ impl Objects {
                 location: Location::new(dir.join("INDAT"), 28),
                 message: format!(
                     "boundary particle {} is a moving one (nbf = {nbf} < nb = {nb}) but no \
-                     gate, paddle or wedge file moves it",
+                     gate, paddle, wedge or floating body moves it",
                     a + 1
                 ),
             });
@@ -108,7 +104,8 @@ impl Objects {
         Ok(out)
     }
 
-    /// Whether the case has any prescribed moving object. SPHysics: `iopt_movingObject`.
+    /// Whether the case has any prescribed moving object (floating bodies are not
+    /// prescribed). SPHysics: `iopt_movingObject`.
     pub fn any(&self) -> bool {
         self.gate.is_some() || self.paddle.is_some() || self.wedge.is_some()
     }
@@ -293,5 +290,114 @@ impl WedgeSpec {
             slope,
             range: nbf..nb,
         })
+    }
+}
+
+/// One floating body as Floating_Bodies.txt gives it, in three components whatever the
+/// dimension: a 2D case's (x, z) is (x, 0, z) and its rotation rate Ω is the y component, as
+/// SPHysics' solver reads it (`bigOmegaY`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodySpec {
+    /// The body's boundary particles (0-based). SPHysics: `nb_FB` of this and the previous body.
+    pub range: Range<usize>,
+    /// SPHysics: `bigMass`.
+    pub mass: f64,
+    /// Principal moments of inertia about the body's axes (2D: I_yy thrice). SPHysics:
+    /// `bigInertiaYY`, ...
+    pub inertia: [f64; 3],
+    /// Centre of gravity. SPHysics: `Box_XC`, `Box_YC`, `Box_ZC`.
+    pub centre: [f64; 3],
+    /// SPHysics: `bigU`, `bigV`, `bigW`.
+    pub velocity: [f64; 3],
+    /// SPHysics: `bigOmegaX`, `bigOmegaY`, `bigOmegaZ`.
+    pub omega: [f64; 3],
+}
+
+/// The floating bodies of a case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FloatingSpec {
+    /// The bodies, in file order (their particles consecutive from nbfm + 1 to nb).
+    pub bodies: Vec<BodySpec>,
+    /// The file as read: Floating_Bodies.RESTART is this with the bodies' current state.
+    pub file: FloatingBodies,
+}
+
+impl FloatingSpec {
+    /// The bodies of `f` (read from `file`), checked against the boundary particles: the
+    /// bodies' particles run from nbfm + 1 to nb, after every other moving particle.
+    pub fn of(f: FloatingBodies, file: &Path, nb: usize, nbf: usize, dim: usize) -> Result<Self> {
+        let per_block = if dim == 3 { 11 } else { 10 };
+        let mut start = f.nbfm.max(0) as usize;
+        if start < nbf || f.bodies.is_empty() {
+            return Err(Error::parse(
+                Location::new(file, 2),
+                "nbfm",
+                format!("at least nbf = {nbf}, with one body or more after it"),
+                format!("{} with {} bodies", f.nbfm, f.bodies.len()),
+            ));
+        }
+        let mut bodies = Vec::new();
+        for (i, b) in f.bodies.iter().enumerate() {
+            let end = b.nb_fb.max(0) as usize;
+            let line = 2 + (i + 1) * per_block;
+            let last = i + 1 == f.bodies.len();
+            if end <= start || end > nb || (last && end != nb) {
+                return Err(Error::parse(
+                    Location::new(file, line),
+                    format!("nb_FB of body {}", i + 1),
+                    format!(
+                        "greater than {start}{}",
+                        if last {
+                            format!(" and equal to nb = {nb}")
+                        } else {
+                            format!(", at most nb = {nb}")
+                        }
+                    ),
+                    end.to_string(),
+                ));
+            }
+            if b.mass <= 0.0 || b.inertia.iter().any(|&i| i <= 0.0) {
+                return Err(Error::parse(
+                    Location::new(file, line - per_block + 2),
+                    format!("mass and inertia of body {}", i + 1),
+                    "positive values",
+                    format!("{} and {:?}", b.mass, b.inertia),
+                ));
+            }
+            let lift = |v: &[f64]| -> [f64; 3] {
+                if dim == 3 {
+                    [v[0], v[1], v[2]]
+                } else {
+                    [v[0], 0.0, v[1]]
+                }
+            };
+            let c: Vec<f64> = b.centre.iter().map(|r| r.value).collect();
+            let u: Vec<f64> = b.velocity.iter().map(|&x| f64::from(x)).collect();
+            let om: Vec<f64> = b.omega.iter().map(|&x| f64::from(x)).collect();
+            let inertia = if dim == 3 {
+                [0, 1, 2].map(|k| f64::from(b.inertia[k]))
+            } else {
+                [f64::from(b.inertia[0]); 3]
+            };
+            bodies.push(BodySpec {
+                range: start..end,
+                mass: f64::from(b.mass),
+                inertia,
+                centre: lift(&c),
+                velocity: lift(&u),
+                omega: if dim == 3 {
+                    [om[0], om[1], om[2]]
+                } else {
+                    [0.0, om[0], 0.0]
+                },
+            });
+            start = end;
+        }
+        Ok(Self { bodies, file: f })
+    }
+
+    /// The first floating particle (0-based nbfm).
+    pub fn first(&self) -> usize {
+        self.bodies[0].range.start
     }
 }

@@ -131,10 +131,13 @@ impl LegacyFiles {
         )
     }
 
-    /// Floating_Bodies.RESTART (no bodies: two zero counts).
-    fn floating_restart(&self) -> Result<()> {
+    /// Floating_Bodies.RESTART: the bodies' current state (no bodies: two zero counts).
+    fn floating_restart<const D: usize>(&self, run: &RunView<D>) -> Result<()> {
         let p = self.dir.join("Floating_Bodies.RESTART");
-        crate::io::write_whole(&p, "           0\n           0\n")
+        match &run.core.floating {
+            Some(f) => f.write(&p),
+            None => crate::io::write_whole(&p, "           0\n           0\n"),
+        }
     }
 }
 
@@ -191,7 +194,7 @@ impl<const D: usize> Observer<D> for LegacyFiles {
             v.write(&self.dir.join(format!("VORT_{:04}", run.ngrab)))?;
         }
         self.dt_row(run)?;
-        self.floating_restart()?;
+        self.floating_restart(run)?;
         Restart {
             itime: run.clock.itime as i64,
             time: f64::from(run.clock.now()),
@@ -214,7 +217,7 @@ impl<const D: usize> Observer<D> for LegacyFiles {
         if let Some(f) = frame {
             f.particles.write(&self.dir.join(f.name))?;
             self.dt_row(run)?;
-            self.floating_restart()?;
+            self.floating_restart(run)?;
         }
         Ok(())
     }

@@ -1,0 +1,195 @@
+//! Floating bodies (issue 39; docs/solver/floating-bodies.md §4): the rigid-body hook keeps the
+//! total linear momentum of fluid and bodies, with dynamic and with repulsive walls, and a body
+//! lighter than water floats at its Archimedes draft.
+
+mod common;
+
+use nalgebra::{SVector, Vector3};
+use sphysics::io::floating::FloatingBodies;
+use sphysics::io::indat::Indat;
+use sphysics::io::part::Particles;
+use sphysics::io::Dim;
+use sphysics::solver::config::{Fixes, RunConfig};
+use sphysics::solver::run::{run, RunOptions};
+use sphysics::solver::step::Core;
+use sphysics::solver::stepper::Stepper;
+use std::path::{Path, PathBuf};
+
+/// The case `name` in tests/, its lines edited by `edit`, generated into a fresh folder.
+fn generate(name: &str, tag: &str, edit: impl Fn(String) -> String) -> PathBuf {
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests")
+            .join(name),
+    )
+    .unwrap();
+    let case = std::env::temp_dir().join(format!("sphysics_case_{tag}_{}.txt", std::process::id()));
+    std::fs::write(&case, edit(text)).unwrap();
+    common::generate_into(&case, Dim::Two, tag).1
+}
+
+/// The run of the case in `dir` as the solver sets it up.
+fn stepper(dir: &Path) -> Stepper<2> {
+    let file = dir.join("INDAT");
+    let d = Indat::read(&file).unwrap();
+    let cfg = RunConfig::from_indat(&d, &file, Fixes::default()).unwrap_or_else(|e| panic!("{e}"));
+    let parts = Particles::read(&dir.join("IPART"), Some(Dim::Two)).unwrap();
+    Stepper::new(Core::<2>::new(cfg, &parts).unwrap_or_else(|e| panic!("{e}")))
+}
+
+/// Σ m v of the active fluid plus Σ M U of the bodies, in (x, z).
+fn momentum(st: &Stepper<2>) -> SVector<f64, 2> {
+    let s = &st.core.s;
+    let mut p = SVector::<f64, 2>::zeros();
+    for a in s.nb..s.len() {
+        assert_eq!(s.iflag[a], 1, "fluid particle {a} left the domain");
+        p += s.m[a] * s.v[a];
+    }
+    let b: Vector3<f64> = st.objects_momentum();
+    p + SVector::<f64, 2>::new(b[0], b[2])
+}
+
+/// The repulsive-wall variant of a dynamic-wall case file.
+fn repulsive(text: String) -> String {
+    let dbc = "2    \t\t\tBoundary Conditions: 2=Dalrymple\n\
+               1                       ndt_DBCPerform ? (1 means no correction)\n";
+    assert!(text.contains(dbc));
+    text.replace(
+        dbc,
+        "1    \t\t\tBoundary Conditions: 1=Repulsive\n\
+         0.0e-3  \t\tWall viscosity value for Repulsive Force BC\n",
+    )
+}
+
+/// A square body pushed (U = 0.3, W = 0.1 m/s, Ω = 2/s) through a fluid layer without walls
+/// (x-periodic, the bed's particles parked, gravity off): per step the total momentum changes by at most 1e-10 of
+/// its initial value, while the body hands a visible part of its own to the fluid.
+fn conserves_momentum(tag: &str, edit: impl Fn(String) -> String) {
+    let dir = generate("floating_periodic.txt", tag, edit);
+    let mut st = stepper(&dir);
+    assert_eq!(st.hook_names(), ["floating bodies"]);
+    st.core.g = SVector::zeros();
+    // No walls either: the fixed wall particles are taken out of the run (the fluid layer
+    // rests on the bed as generated; parked particles are in no neighbour list).
+    let first = st.core.cfg.objects.floating.as_ref().unwrap().first();
+    for a in 0..first {
+        st.core.s.iflag[a] = 0;
+    }
+    let p0 = momentum(&st);
+    let body0 = st.objects_momentum();
+    assert!(
+        (body0 - Vector3::new(3.0, 0.0, 1.0)).norm() < 1e-5,
+        "M U = {body0}"
+    );
+    let (dt, mut t) = (5e-5, 0.0);
+    let mut prev = p0;
+    let mut worst = 0.0f64;
+    for _ in 0..300 {
+        st.step(t, dt).unwrap_or_else(|e| panic!("{e}"));
+        t += dt;
+        let p = momentum(&st);
+        worst = worst.max((p - prev).norm() / p0.norm());
+        prev = p;
+    }
+    let lost = (st.objects_momentum() - body0).norm() / body0.norm();
+    println!(
+        "{tag}: worst per-step change {worst:.2e} of |P0|; the body lost {lost:.2e} of its own"
+    );
+    assert!(
+        worst <= 1e-10,
+        "momentum changed by {worst:e} of |P0| in one step"
+    );
+    assert!(lost > 1e-3, "the fluid hardly acts on the body: {lost:e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_body_pushed_through_still_fluid_keeps_the_total_momentum_dynamic_walls() {
+    conserves_momentum("fb_mom_dbc", |t| t);
+}
+
+#[test]
+fn a_body_pushed_through_still_fluid_keeps_the_total_momentum_repulsive_walls() {
+    conserves_momentum("fb_mom_rep", repulsive);
+}
+
+/// The surface height of the fluid in the columns with x outside `skip`: each column's top
+/// particle plus half a spacing (a particle stands for a dx × dz cell), the median over columns.
+fn surface(p: &Particles, fluid: std::ops::Range<usize>, skip: (f64, f64), dx: f64) -> f64 {
+    let mut top = std::collections::BTreeMap::<i64, f64>::new();
+    for a in fluid {
+        if p.x[a] < skip.0 || p.x[a] > skip.1 {
+            let t = top.entry((p.x[a] / dx).round() as i64).or_insert(f64::MIN);
+            *t = t.max(p.z[a]);
+        }
+    }
+    let mut t: Vec<f64> = top.into_values().collect();
+    t.sort_by(f64::total_cmp);
+    t[t.len() / 2] + dx / 2.0
+}
+
+/// A flat box (0.3 × 0.1 m, specific weight 0.5, dx = 0.01 m) let go in a tank at rest: from
+/// t = 2 s to 10 s its draft stays within 5% of half its height (0.05 m), its centre within one
+/// spacing of where it started and its angle under 1°. The draft is measured from the fluid's
+/// surface to the bottom of the body's particle row less half a spacing, the convention the
+/// surface is measured with (docs/solver/floating-bodies.md §4.1). A square box of the same
+/// specific weight would not do: upright, it is unstable (metacentric height < 0) and turns.
+#[test]
+fn a_box_of_specific_weight_half_floats_at_half_its_height() {
+    let dir = generate("floating_tank.txt", "fb_draft", |t| t);
+    run(&RunOptions {
+        dir: dir.clone(),
+        ..Default::default()
+    })
+    .unwrap_or_else(|e| panic!("{e}"));
+    let fb = FloatingBodies::read(&dir.join("Floating_Bodies.txt")).unwrap();
+    let (first, last) = (fb.nbfm as usize, fb.bodies[0].nb_fb as usize);
+    let dx = 0.01;
+    let read = |name: &str| Particles::read(&dir.join(name), Some(Dim::Two)).unwrap();
+    let start = read("IPART");
+    let centre = |p: &Particles| {
+        let n = (last - first) as f64;
+        let x = p.x[first..last].iter().sum::<f64>() / n;
+        let z = p.z[first..last].iter().sum::<f64>() / n;
+        (x, z)
+    };
+    // The body's rotation from its start: the mean angle its particles turned about the centre.
+    let angle = |p: &Particles| {
+        let ((x0, z0), (x1, z1)) = (centre(&start), centre(p));
+        let (mut cross, mut dot) = (0.0, 0.0);
+        for a in first..last {
+            let (rx0, rz0) = (start.x[a] - x0, start.z[a] - z0);
+            let (rx, rz) = (p.x[a] - x1, p.z[a] - z1);
+            cross += rx0 * rz - rz0 * rx;
+            dot += rx0 * rx + rz0 * rz;
+        }
+        f64::atan2(cross, dot).to_degrees()
+    };
+    let (x0, _) = centre(&start);
+    let mut frames = 0;
+    let names = (4..=19).map(|k| format!("PART_{k:04}"));
+    for name in names.chain(["EPART".to_string()]) {
+        let p = read(&name);
+        let (x, _) = centre(&p);
+        let bottom = p.z[first..last].iter().copied().fold(f64::MAX, f64::min) - dx / 2.0;
+        let draft = surface(&p, last..p.x.len(), (0.2, 0.6), dx) - bottom;
+        let turned = angle(&p);
+        println!(
+            "{name}: draft {draft:.4} m, centre moved {:.4} m, angle {turned:.2}°",
+            x - x0
+        );
+        assert!(
+            (draft - 0.05).abs() <= 0.05 * 0.05,
+            "{name}: draft {draft} m"
+        );
+        assert!(
+            (x - x0).abs() <= dx,
+            "{name}: the body drifted {} m",
+            x - x0
+        );
+        assert!(turned.abs() < 1.0, "{name}: the body turned {turned}°");
+        frames += 1;
+    }
+    assert_eq!(frames, 17, "PART_0004..PART_0019 and EPART (t = 2..10 s)");
+    let _ = std::fs::remove_dir_all(&dir);
+}
