@@ -1,6 +1,7 @@
 //! Floating bodies (issue 39; docs/solver/floating-bodies.md §4): the rigid-body hook keeps the
-//! total linear momentum of fluid and bodies, with dynamic and with repulsive walls, and a body
-//! lighter than water floats at its Archimedes draft.
+//! total linear momentum of fluid and bodies, with dynamic and with repulsive walls; a body
+//! lighter than water floats at its Archimedes draft; a heavy one sinks and rests on the bed,
+//! which it does not pass through.
 
 mod common;
 
@@ -128,6 +129,86 @@ fn surface(p: &Particles, fluid: std::ops::Range<usize>, skip: (f64, f64), dx: f
     t[t.len() / 2] + dx / 2.0
 }
 
+/// The spacing of `tests/floating_tank.txt`.
+const DX: f64 = 0.01;
+
+/// The tank case with the body's specific weight, bottom-left corner height and end time
+/// replaced, generated and run; returns the folder and the body's particle range.
+fn tank(tag: &str, weight: &str, z: &str, tmax: &str) -> (PathBuf, std::ops::Range<usize>) {
+    let dir = generate("floating_tank.txt", tag, |t| {
+        let mut out = String::new();
+        for line in t.lines() {
+            // The answer ends at the first tab; the description follows.
+            let rest = line.split_once('\t').map_or("", |(_, r)| r).trim_start();
+            let first = if rest.starts_with("Enter specific Weight") {
+                weight.to_string()
+            } else if rest.starts_with("Enter x,z of Bottom Left") {
+                format!("0.25, {z}")
+            } else if rest.starts_with("Input the tmax") {
+                format!("{tmax},0.5")
+            } else {
+                out += line;
+                out += "\n";
+                continue;
+            };
+            out += &format!("{first}\t\t{rest}\n");
+        }
+        out
+    });
+    run(&RunOptions {
+        dir: dir.clone(),
+        ..Default::default()
+    })
+    .unwrap_or_else(|e| panic!("{e}"));
+    let fb = FloatingBodies::read(&dir.join("Floating_Bodies.txt")).unwrap();
+    let body = fb.nbfm as usize..fb.bodies[0].nb_fb as usize;
+    (dir, body)
+}
+
+/// The frames from t = `from` s (PART every 0.5 s) to the end (EPART), with their names.
+fn frames(dir: &Path, from: f64) -> Vec<(String, Particles)> {
+    let mut names: Vec<String> = (1..)
+        .map(|k| format!("PART_{k:04}"))
+        .take_while(|n| dir.join(n).exists())
+        .skip((from / 0.5).round() as usize - 1)
+        .collect();
+    names.push("EPART".to_string());
+    names
+        .into_iter()
+        .map(|n| {
+            let p = Particles::read(&dir.join(&n), Some(Dim::Two)).unwrap();
+            (n, p)
+        })
+        .collect()
+}
+
+/// The mean position of the particles in `r`.
+fn centre(p: &Particles, r: &std::ops::Range<usize>) -> (f64, f64) {
+    let n = r.len() as f64;
+    let x = p.x[r.clone()].iter().sum::<f64>() / n;
+    let z = p.z[r.clone()].iter().sum::<f64>() / n;
+    (x, z)
+}
+
+/// The lowest particle of `r`.
+fn lowest(p: &Particles, r: &std::ops::Range<usize>) -> f64 {
+    p.z[r.clone()].iter().copied().fold(f64::MAX, f64::min)
+}
+
+/// How far the body `r` turned from `start` to `p` about its centre, in degrees
+/// (anticlockwise in x–z positive).
+fn angle(start: &Particles, p: &Particles, r: &std::ops::Range<usize>) -> f64 {
+    let ((x0, z0), (x1, z1)) = (centre(start, r), centre(p, r));
+    let (mut cross, mut dot) = (0.0, 0.0);
+    for a in r.clone() {
+        let (rx0, rz0) = (start.x[a] - x0, start.z[a] - z0);
+        let (rx, rz) = (p.x[a] - x1, p.z[a] - z1);
+        cross += rx0 * rz - rz0 * rx;
+        dot += rx0 * rx + rz0 * rz;
+    }
+    f64::atan2(cross, dot).to_degrees()
+}
+
 /// A flat box (0.3 × 0.1 m, specific weight 0.5, dx = 0.01 m) let go in a tank at rest: from
 /// t = 2 s to 10 s its draft stays within 5% of half its height (0.05 m), its centre within one
 /// spacing of where it started and its angle under 1°. The draft is measured from the fluid's
@@ -136,44 +217,19 @@ fn surface(p: &Particles, fluid: std::ops::Range<usize>, skip: (f64, f64), dx: f
 /// specific weight would not do: upright, it is unstable (metacentric height < 0) and turns.
 #[test]
 fn a_box_of_specific_weight_half_floats_at_half_its_height() {
-    let dir = generate("floating_tank.txt", "fb_draft", |t| t);
-    run(&RunOptions {
-        dir: dir.clone(),
-        ..Default::default()
-    })
-    .unwrap_or_else(|e| panic!("{e}"));
-    let fb = FloatingBodies::read(&dir.join("Floating_Bodies.txt")).unwrap();
-    let (first, last) = (fb.nbfm as usize, fb.bodies[0].nb_fb as usize);
-    let dx = 0.01;
-    let read = |name: &str| Particles::read(&dir.join(name), Some(Dim::Two)).unwrap();
-    let start = read("IPART");
-    let centre = |p: &Particles| {
-        let n = (last - first) as f64;
-        let x = p.x[first..last].iter().sum::<f64>() / n;
-        let z = p.z[first..last].iter().sum::<f64>() / n;
-        (x, z)
-    };
-    // The body's rotation from its start: the mean angle its particles turned about the centre.
-    let angle = |p: &Particles| {
-        let ((x0, z0), (x1, z1)) = (centre(&start), centre(p));
-        let (mut cross, mut dot) = (0.0, 0.0);
-        for a in first..last {
-            let (rx0, rz0) = (start.x[a] - x0, start.z[a] - z0);
-            let (rx, rz) = (p.x[a] - x1, p.z[a] - z1);
-            cross += rx0 * rz - rz0 * rx;
-            dot += rx0 * rx + rz0 * rz;
-        }
-        f64::atan2(cross, dot).to_degrees()
-    };
-    let (x0, _) = centre(&start);
-    let mut frames = 0;
-    let names = (4..=19).map(|k| format!("PART_{k:04}"));
-    for name in names.chain(["EPART".to_string()]) {
-        let p = read(&name);
-        let (x, _) = centre(&p);
-        let bottom = p.z[first..last].iter().copied().fold(f64::MAX, f64::min) - dx / 2.0;
-        let draft = surface(&p, last..p.x.len(), (0.2, 0.6), dx) - bottom;
-        let turned = angle(&p);
+    let (dir, body) = tank("fb_draft", "0.5", "0.16", "10.0");
+    let start = Particles::read(&dir.join("IPART"), Some(Dim::Two)).unwrap();
+    let (x0, _) = centre(&start, &body);
+    let all = frames(&dir, 2.0);
+    assert_eq!(
+        all.len(),
+        17,
+        "PART_0004..PART_0019 and EPART (t = 2..10 s)"
+    );
+    for (name, p) in &all {
+        let (x, _) = centre(p, &body);
+        let draft = surface(p, body.end..p.x.len(), (0.2, 0.6), DX) - (lowest(p, &body) - DX / 2.0);
+        let turned = angle(&start, p, &body);
         println!(
             "{name}: draft {draft:.4} m, centre moved {:.4} m, angle {turned:.2}°",
             x - x0
@@ -183,13 +239,55 @@ fn a_box_of_specific_weight_half_floats_at_half_its_height() {
             "{name}: draft {draft} m"
         );
         assert!(
-            (x - x0).abs() <= dx,
+            (x - x0).abs() <= DX,
             "{name}: the body drifted {} m",
             x - x0
         );
         assert!(turned.abs() < 1.0, "{name}: the body turned {turned}°");
-        frames += 1;
     }
-    assert_eq!(frames, 17, "PART_0004..PART_0019 and EPART (t = 2..10 s)");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A box three times as heavy as water, let go 0.16 m above the bed, sinks within 2 s and
+/// rests on the bed: its lowest particles between half a spacing and two spacings above the
+/// bed's top row (z = 0; one layer of fluid particles stays trapped beneath, as dynamic walls
+/// keep a gap), its height steady to a twentieth of a spacing and its angle under 1° to t = 5 s.
+#[test]
+fn a_heavy_box_sinks_and_rests_on_the_bed() {
+    let (dir, body) = tank("fb_sink", "3.0", "0.16", "5.0");
+    let start = Particles::read(&dir.join("IPART"), Some(Dim::Two)).unwrap();
+    let all = frames(&dir, 2.0);
+    let z_rest = lowest(&all[0].1, &body);
+    for (name, p) in &all {
+        let z = lowest(p, &body);
+        let turned = angle(&start, p, &body);
+        println!("{name}: lowest particle at {z:.4} m, angle {turned:.2}°");
+        assert!(
+            (0.5 * DX..=2.0 * DX).contains(&z),
+            "{name}: lowest particle at {z} m"
+        );
+        assert!(
+            (z - z_rest).abs() < 0.05 * DX,
+            "{name}: moved from {z_rest} to {z}"
+        );
+        assert!(turned.abs() < 1.0, "{name}: the body turned {turned}°");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Contact: a box of specific weight 1.2 set one spacing above the bed, with no fluid beneath,
+/// stays there for 3 s (its lowest particles within a tenth of a spacing of z = dx) instead of
+/// falling through the bed, which it does in free fall without the body–wall pairs.
+#[test]
+fn a_box_set_on_the_bed_stays_on_it() {
+    let (dir, body) = tank("fb_contact", "1.2", "0.01", "3.0");
+    for (name, p) in &frames(&dir, 0.5) {
+        let z = lowest(p, &body);
+        println!("{name}: lowest particle at {z:.4} m");
+        assert!(
+            (z - DX).abs() < 0.1 * DX,
+            "{name}: lowest particle at {z} m"
+        );
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -41,6 +41,16 @@ pub trait Physics<const D: usize>: Send + Sync {
         walls: &Walls<D>,
         range: std::ops::Range<usize>,
     ) -> Vec<SVector<f64, D>>;
+    /// The contact accelerations of the floating particles (`bodies`, from the first body's
+    /// start to nb) from the boundary particles they touch
+    /// ([`crate::solver::objects::contact::contacts`]).
+    fn contacts(
+        &self,
+        s: &mut State<D>,
+        per: &Periodic<D>,
+        walls: &Walls<D>,
+        bodies: &[std::ops::Range<usize>],
+    ) -> Vec<SVector<f64, D>>;
     /// Shepard filter.
     fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>);
     /// MLS filter.
@@ -111,6 +121,15 @@ impl<K: Kernel, C: Correction<D>, V: Viscosity<D> + Gathered<D>, B: Model, const
         range: std::ops::Range<usize>,
     ) -> Vec<SVector<f64, D>> {
         forces::wall_reactions::<K, C, D>(s, nl, &self.k, per, walls, self.eta2, range)
+    }
+    fn contacts(
+        &self,
+        s: &mut State<D>,
+        per: &Periodic<D>,
+        walls: &Walls<D>,
+        bodies: &[std::ops::Range<usize>],
+    ) -> Vec<SVector<f64, D>> {
+        super::objects::contact::contacts::<K, B, D>(s, &self.k, per, walls, bodies)
     }
     fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) {
         filter::shepard(s, nl, &self.k, per);

@@ -237,7 +237,11 @@ impl<const D: usize> Hook<D> for Floating<D> {
     fn after_forces(&mut self, core: &mut Core<D>) {
         let first = self.bodies[0].range.start;
         let range = first..core.s.nb;
-        let forces: Vec<SVector<f64, D>> = if core.cfg.dynamic_walls() {
+        let ranges: Vec<_> = self.bodies.iter().map(|b| b.range.clone()).collect();
+        let touch = core
+            .phys
+            .contacts(&mut core.s, &core.domain.periodic, &core.walls, &ranges);
+        let fluid: Vec<SVector<f64, D>> = if core.cfg.dynamic_walls() {
             range.clone().map(|a| core.s.m[a] * core.s.acc[a]).collect()
         } else {
             core.phys.wall_reactions(
@@ -245,9 +249,13 @@ impl<const D: usize> Hook<D> for Floating<D> {
                 core.neighbours(),
                 &core.domain.periodic,
                 &core.walls,
-                range,
+                range.clone(),
             )
         };
+        let forces: Vec<SVector<f64, D>> = range
+            .zip(fluid.iter().zip(&touch))
+            .map(|(a, (f, t))| f + core.s.m[a] * t)
+            .collect();
         let g = lift(&core.g);
         for b in &mut self.bodies {
             let mut f = Vector3::zeros();
