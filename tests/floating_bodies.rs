@@ -11,13 +11,19 @@ use sphysics::io::indat::Indat;
 use sphysics::io::part::Particles;
 use sphysics::io::Dim;
 use sphysics::solver::config::{Fixes, RunConfig};
+use sphysics::solver::objects::floating::lift;
 use sphysics::solver::run::{run, RunOptions};
 use sphysics::solver::step::Core;
 use sphysics::solver::stepper::Stepper;
 use std::path::{Path, PathBuf};
 
-/// The case `name` in tests/, its lines edited by `edit`, generated into a fresh folder.
+/// The 2D case `name` in tests/, its lines edited by `edit`, generated into a fresh folder.
 fn generate(name: &str, tag: &str, edit: impl Fn(String) -> String) -> PathBuf {
+    generate_dim(name, tag, Dim::Two, edit)
+}
+
+/// [`generate`] in 2D or 3D.
+fn generate_dim(name: &str, tag: &str, dim: Dim, edit: impl Fn(String) -> String) -> PathBuf {
     let text = std::fs::read_to_string(
         Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("tests")
@@ -26,28 +32,28 @@ fn generate(name: &str, tag: &str, edit: impl Fn(String) -> String) -> PathBuf {
     .unwrap();
     let case = std::env::temp_dir().join(format!("sphysics_case_{tag}_{}.txt", std::process::id()));
     std::fs::write(&case, edit(text)).unwrap();
-    common::generate_into(&case, Dim::Two, tag).1
+    common::generate_into(&case, dim, tag).1
 }
 
 /// The run of the case in `dir` as the solver sets it up.
-fn stepper(dir: &Path) -> Stepper<2> {
+fn stepper<const D: usize>(dir: &Path) -> Stepper<D> {
     let file = dir.join("INDAT");
     let d = Indat::read(&file).unwrap();
     let cfg = RunConfig::from_indat(&d, &file, Fixes::default()).unwrap_or_else(|e| panic!("{e}"));
-    let parts = Particles::read(&dir.join("IPART"), Some(Dim::Two)).unwrap();
-    Stepper::new(Core::<2>::new(cfg, &parts).unwrap_or_else(|e| panic!("{e}")))
+    let dim = if D == 3 { Dim::Three } else { Dim::Two };
+    let parts = Particles::read(&dir.join("IPART"), Some(dim)).unwrap();
+    Stepper::new(Core::<D>::new(cfg, &parts).unwrap_or_else(|e| panic!("{e}")))
 }
 
-/// Σ m v of the active fluid plus Σ M U of the bodies, in (x, z).
-fn momentum(st: &Stepper<2>) -> SVector<f64, 2> {
+/// Σ m v of the active fluid plus Σ M U of the bodies, in three components (2D: x, 0, z).
+fn momentum<const D: usize>(st: &Stepper<D>) -> Vector3<f64> {
     let s = &st.core.s;
-    let mut p = SVector::<f64, 2>::zeros();
+    let mut p = SVector::<f64, D>::zeros();
     for a in s.nb..s.len() {
         assert_eq!(s.iflag[a], 1, "fluid particle {a} left the domain");
         p += s.m[a] * s.v[a];
     }
-    let b: Vector3<f64> = st.objects_momentum();
-    p + SVector::<f64, 2>::new(b[0], b[2])
+    lift(&p) + st.objects_momentum()
 }
 
 /// The repulsive-wall variant of a dynamic-wall case file.
@@ -62,12 +68,19 @@ fn repulsive(text: String) -> String {
     )
 }
 
-/// A square body pushed (U = 0.3, W = 0.1 m/s, Ω = 2/s) through a fluid layer without walls
-/// (x-periodic, the bed's particles parked, gravity off): per step the total momentum changes by at most 1e-10 of
-/// its initial value, while the body hands a visible part of its own to the fluid.
-fn conserves_momentum(tag: &str, edit: impl Fn(String) -> String) {
-    let dir = generate("floating_periodic.txt", tag, edit);
-    let mut st = stepper(&dir);
+/// A body pushed through a fluid layer without walls (periodic sides, the bed's particles
+/// parked, gravity off), starting with the momentum `body0`: per step the total momentum
+/// changes by at most 1e-10 of its initial value, while the body hands a visible part of its
+/// own to the fluid.
+fn conserves_momentum<const D: usize>(
+    case: &str,
+    tag: &str,
+    body0: Vector3<f64>,
+    edit: impl Fn(String) -> String,
+) {
+    let dim = if D == 3 { Dim::Three } else { Dim::Two };
+    let dir = generate_dim(case, tag, dim, edit);
+    let mut st = stepper::<D>(&dir);
     assert_eq!(st.hook_names(), ["floating bodies"]);
     st.core.g = SVector::zeros();
     // No walls either: the fixed wall particles are taken out of the run (the fluid layer
@@ -77,10 +90,10 @@ fn conserves_momentum(tag: &str, edit: impl Fn(String) -> String) {
         st.core.s.iflag[a] = 0;
     }
     let p0 = momentum(&st);
-    let body0 = st.objects_momentum();
     assert!(
-        (body0 - Vector3::new(3.0, 0.0, 1.0)).norm() < 1e-5,
-        "M U = {body0}"
+        (st.objects_momentum() - body0).norm() < 1e-5 * body0.norm(),
+        "M U = {}",
+        st.objects_momentum()
     );
     let (dt, mut t) = (5e-5, 0.0);
     let mut prev = p0;
@@ -104,14 +117,34 @@ fn conserves_momentum(tag: &str, edit: impl Fn(String) -> String) {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// 2D: a square body (20 kg/m) with U = 0.3, W = 0.1 m/s and Ω = 2/s in an x-periodic layer.
+const PUSHED_2D: &str = "floating_periodic.txt";
+
 #[test]
 fn a_body_pushed_through_still_fluid_keeps_the_total_momentum_dynamic_walls() {
-    conserves_momentum("fb_mom_dbc", |t| t);
+    conserves_momentum::<2>(PUSHED_2D, "fb_mom_dbc", Vector3::new(3.0, 0.0, 1.0), |t| t);
 }
 
 #[test]
 fn a_body_pushed_through_still_fluid_keeps_the_total_momentum_repulsive_walls() {
-    conserves_momentum("fb_mom_rep", repulsive);
+    conserves_momentum::<2>(
+        PUSHED_2D,
+        "fb_mom_rep",
+        Vector3::new(3.0, 0.0, 1.0),
+        repulsive,
+    );
+}
+
+/// 3D: a cube (0.1 m, 1 kg, submerged) with U = (0.3, −0.2, 0.1) m/s and Ω = (2, −1, 3)/s in a
+/// fluid layer periodic in x and y: the rotation couples all three axes.
+#[test]
+fn a_body_pushed_through_still_fluid_keeps_the_total_momentum_in_3d() {
+    conserves_momentum::<3>(
+        "floating_periodic_3d.txt",
+        "fb_mom_3d",
+        Vector3::new(0.3, -0.2, 0.1),
+        |t| t,
+    );
 }
 
 /// The surface height of the fluid in the columns with x outside `skip`: each column's top
