@@ -168,7 +168,19 @@ const DX: f64 = 0.01;
 /// The tank case with the body's specific weight, bottom-left corner height and end time
 /// replaced, generated and run; returns the folder and the body's particle range.
 fn tank(tag: &str, weight: &str, z: &str, tmax: &str) -> (PathBuf, std::ops::Range<usize>) {
+    tank_with(tag, weight, z, tmax, |t| t)
+}
+
+/// [`tank`] with the case text's walls edited by `walls` first ([`repulsive`]).
+fn tank_with(
+    tag: &str,
+    weight: &str,
+    z: &str,
+    tmax: &str,
+    walls: impl Fn(String) -> String,
+) -> (PathBuf, std::ops::Range<usize>) {
     let dir = generate("floating_tank.txt", tag, |t| {
+        let t = walls(t);
         let mut out = String::new();
         for line in t.lines() {
             // The answer ends at the first tab; the description follows.
@@ -250,7 +262,23 @@ fn angle(start: &Particles, p: &Particles, r: &std::ops::Range<usize>) -> f64 {
 /// specific weight would not do: upright, it is unstable (metacentric height < 0) and turns.
 #[test]
 fn a_box_of_specific_weight_half_floats_at_half_its_height() {
-    let (dir, body) = tank("fb_draft", "0.5", "0.16", "10.0");
+    floats_at_half_its_height(tank("fb_draft", "0.5", "0.16", "10.0"), 0.05);
+}
+
+/// The same with repulsive walls, the body held by the reactions to its particles' wall force
+/// on the fluid: the draft is 0.0465–0.0500 m, the surface sinking by 2 mm from 5 s to 10 s as
+/// the fluid settles against the repulsive walls (7.0% short at the end; the bound is 10%,
+/// docs/solver/floating-bodies.md §4.1).
+#[test]
+fn a_box_of_specific_weight_half_floats_at_half_its_height_repulsive_walls() {
+    floats_at_half_its_height(
+        tank_with("fb_draft_rep", "0.5", "0.16", "10.0", repulsive),
+        0.10,
+    );
+}
+
+/// The draft checks of the flat box, the draft within `tol` (relative) of 0.05 m.
+fn floats_at_half_its_height((dir, body): (PathBuf, std::ops::Range<usize>), tol: f64) {
     let start = Particles::read(&dir.join("IPART"), Some(Dim::Two)).unwrap();
     let (x0, _) = centre(&start, &body);
     let all = frames(&dir, 2.0);
@@ -268,7 +296,7 @@ fn a_box_of_specific_weight_half_floats_at_half_its_height() {
             x - x0
         );
         assert!(
-            (draft - 0.05).abs() <= 0.05 * 0.05,
+            (draft - 0.05).abs() <= tol * 0.05,
             "{name}: draft {draft} m"
         );
         assert!(
@@ -314,13 +342,26 @@ fn a_heavy_box_sinks_and_rests_on_the_bed() {
 #[test]
 fn a_box_set_on_the_bed_stays_on_it() {
     let (dir, body) = tank("fb_contact", "1.2", "0.01", "3.0");
-    for (name, p) in &frames(&dir, 0.5) {
-        let z = lowest(p, &body);
-        println!("{name}: lowest particle at {z:.4} m");
+    stays_at(&dir, &body, DX);
+}
+
+/// With repulsive walls the bed's wall force holds the body: it settles from z = dx to 0.8 dx
+/// within 0.5 s and stays there.
+#[test]
+fn a_box_set_on_a_repulsive_bed_stays_on_it() {
+    let (dir, body) = tank_with("fb_contact_rep", "1.2", "0.01", "3.0", repulsive);
+    stays_at(&dir, &body, 0.8 * DX);
+}
+
+/// The body's lowest particles stay within a tenth of a spacing of `z` from t = 0.5 s on.
+fn stays_at(dir: &Path, body: &std::ops::Range<usize>, z: f64) {
+    for (name, p) in &frames(dir, 0.5) {
+        let low = lowest(p, body);
+        println!("{name}: lowest particle at {low:.4} m");
         assert!(
-            (z - DX).abs() < 0.1 * DX,
-            "{name}: lowest particle at {z} m"
+            (low - z).abs() < 0.1 * DX,
+            "{name}: lowest particle at {low} m"
         );
     }
-    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(dir);
 }
