@@ -365,3 +365,52 @@ fn stays_at(dir: &Path, body: &std::ops::Range<usize>, z: f64) {
     }
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// The repulsive-wall tank with a box of specific weight 3 set on the bed and pushed along it
+/// at U = 0.2 m/s, its friction coefficient `mu`: the body's centre displacement in x at
+/// t = 0.5 s and 1.0 s.
+fn slide(tag: &str, mu: &str) -> [f64; 2] {
+    let (dir, body) = tank_with(tag, "3.0", "0.01", "1.0", |t| {
+        let t = repulsive(t);
+        let (u, f) = (
+            "0.0, 0.0   \t\tEnter initial U,W velocity of Object",
+            "0.20   \t\t\tEnter coefficient of Friction",
+        );
+        assert!(t.contains(u) && t.contains(f));
+        t.replace(u, "0.2, 0.0\t\tEnter initial U,W velocity of Object")
+            .replace(f, &format!("{mu}\t\t\tEnter coefficient of Friction"))
+    });
+    let start = Particles::read(&dir.join("IPART"), Some(Dim::Two)).unwrap();
+    let x0 = centre(&start, &body).0;
+    let all = frames(&dir, 0.5);
+    assert_eq!(all.len(), 2, "PART_0001 (0.5 s) and EPART (1.0 s)");
+    let moved = [0, 1].map(|i| centre(&all[i].1, &body).0 - x0);
+    println!(
+        "{tag}: moved {:.4} m by 0.5 s, {:.4} m by 1.0 s",
+        moved[0], moved[1]
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    moved
+}
+
+/// Friction (repulsive walls): a box of specific weight 3 pushed along the bed at 0.2 m/s stops
+/// within Coulomb's distance U² / (2 μ g (1 − 1/3)) = 6.1 mm for μ = 0.5 (3.6 mm measured: the
+/// fluid's drag adds to the friction) and stays stopped, where without friction it slides
+/// 5 cm in 0.5 s.
+#[test]
+fn friction_stops_a_box_sliding_on_the_bed() {
+    let coulomb = 0.2f64.powi(2) / (2.0 * 0.5 * 9.81 * (1.0 - 1.0 / 3.0));
+    let rough = slide("fb_friction", "0.5");
+    for d in rough {
+        assert!(
+            (0.2 * coulomb..=coulomb).contains(&d),
+            "with friction: moved {d} m, Coulomb {coulomb} m"
+        );
+    }
+    assert!(
+        (rough[1] - rough[0]).abs() < 5e-4,
+        "still sliding: {rough:?}"
+    );
+    let smooth = slide("fb_frictionless", "0.0");
+    assert!(smooth[0] > 0.04, "without friction: moved {} m", smooth[0]);
+}

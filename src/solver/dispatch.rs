@@ -41,15 +41,16 @@ pub trait Physics<const D: usize>: Send + Sync {
         walls: &Walls<D>,
         range: std::ops::Range<usize>,
     ) -> Vec<SVector<f64, D>>;
-    /// The contact accelerations of the floating particles (`bodies`, from the first body's
-    /// start to nb) from the boundary particles they touch
+    /// The contact accelerations of the floating particles (`bodies`: each body's particles and
+    /// friction coefficient, from the first body's start to nb) from the boundary particles
+    /// they touch
     /// ([`crate::solver::objects::contact::contacts`]).
     fn contacts(
         &self,
         s: &mut State<D>,
         per: &Periodic<D>,
         walls: &Walls<D>,
-        bodies: &[std::ops::Range<usize>],
+        bodies: &[(std::ops::Range<usize>, f64)],
     ) -> Vec<SVector<f64, D>>;
     /// Shepard filter.
     fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>);
@@ -127,7 +128,7 @@ impl<K: Kernel, C: Correction<D>, V: Viscosity<D> + Gathered<D>, B: Model, const
         s: &mut State<D>,
         per: &Periodic<D>,
         walls: &Walls<D>,
-        bodies: &[std::ops::Range<usize>],
+        bodies: &[(std::ops::Range<usize>, f64)],
     ) -> Vec<SVector<f64, D>> {
         super::objects::contact::contacts::<K, B, D>(s, &self.k, per, walls, bodies)
     }

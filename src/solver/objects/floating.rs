@@ -54,6 +54,8 @@ struct Motion {
 struct Body {
     range: std::ops::Range<usize>,
     mass: f64,
+    /// SPHysics: `friction_coeff`.
+    friction: f64,
     /// Principal moments about the initial axes.
     inertia: Matrix3<f64>,
     /// The particles' offsets from the centre at t = 0.
@@ -98,6 +100,7 @@ impl<const D: usize> Floating<D> {
                 Body {
                     range: b.range.clone(),
                     mass: b.mass,
+                    friction: b.friction,
                     inertia: Matrix3::from_diagonal(&Vector3::from(b.inertia)),
                     offsets: b
                         .range
@@ -237,7 +240,11 @@ impl<const D: usize> Hook<D> for Floating<D> {
     fn after_forces(&mut self, core: &mut Core<D>) {
         let first = self.bodies[0].range.start;
         let range = first..core.s.nb;
-        let ranges: Vec<_> = self.bodies.iter().map(|b| b.range.clone()).collect();
+        let ranges: Vec<_> = self
+            .bodies
+            .iter()
+            .map(|b| (b.range.clone(), b.friction))
+            .collect();
         let touch = core
             .phys
             .contacts(&mut core.s, &core.domain.periodic, &core.walls, &ranges);

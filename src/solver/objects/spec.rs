@@ -311,6 +311,9 @@ pub struct BodySpec {
     pub velocity: [f64; 3],
     /// SPHysics: `bigOmegaX`, `bigOmegaY`, `bigOmegaZ`.
     pub omega: [f64; 3],
+    /// Coulomb friction coefficient against the walls it touches (repulsive walls).
+    /// SPHysics: `friction_coeff`.
+    pub friction: f64,
 }
 
 /// The floating bodies of a case.
@@ -356,6 +359,14 @@ impl FloatingSpec {
                     end.to_string(),
                 ));
             }
+            if !(b.friction >= 0.0 && b.friction.is_finite()) {
+                return Err(Error::parse(
+                    Location::new(file, line - if dim == 3 { 4 } else { 3 }),
+                    format!("friction coefficient of body {}", i + 1),
+                    "a finite value ≥ 0",
+                    b.friction.to_string(),
+                ));
+            }
             if b.mass <= 0.0 || b.inertia.iter().any(|&i| i <= 0.0) {
                 return Err(Error::parse(
                     Location::new(file, line - per_block + 2),
@@ -390,6 +401,7 @@ impl FloatingSpec {
                 } else {
                     [0.0, om[0], 0.0]
                 },
+                friction: f64::from(b.friction),
             });
             start = end;
         }
