@@ -44,7 +44,7 @@ pub trait Physics<const D: usize>: Send + Sync {
     /// The contact accelerations of the floating particles (`bodies`: each body's particles and
     /// friction coefficient, from the first body's start to nb) from the boundary particles
     /// they touch
-    /// ([`crate::solver::objects::contact::contacts`]).
+    /// ([`boundary::contact::contacts`]).
     fn contacts(
         &self,
         s: &mut State<D>,
@@ -130,7 +130,7 @@ impl<K: Kernel, C: Correction<D>, V: Viscosity<D> + Gathered<D>, B: Model, const
         walls: &Walls<D>,
         bodies: &[(std::ops::Range<usize>, f64)],
     ) -> Vec<SVector<f64, D>> {
-        super::objects::contact::contacts::<K, B, D>(s, &self.k, per, walls, bodies)
+        boundary::contact::contacts::<K, B, D>(s, &self.k, per, walls, bodies)
     }
     fn shepard(&self, s: &mut State<D>, nl: &Neighbours, per: &Periodic<D>) {
         filter::shepard(s, nl, &self.k, per);

@@ -83,8 +83,8 @@ pub struct Core<const D: usize> {
     pub time: f64,
     /// The frames of repulsive walls (empty for dynamic boundaries).
     pub walls: Walls<D>,
-    /// The floating bodies' current state as Floating_Bodies.RESTART holds it (set by
-    /// [`crate::solver::objects::Floating`]; none without bodies).
+    /// The floating bodies' current state as Floating_Bodies.RESTART holds it (set by the
+    /// floating-body hook, docs/solver/floating-bodies.md §4; none without bodies).
     pub floating: Option<crate::io::floating::FloatingBodies>,
 }
 

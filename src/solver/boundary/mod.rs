@@ -12,6 +12,7 @@
 //! unless a boundary particle is clamped in that frame), clamped at ρ0 without memory; set
 //! before every force evaluation and every output ([`fluid_sums`]).
 
+pub mod contact;
 pub mod repulsive;
 
 use super::kernel::Kernel;

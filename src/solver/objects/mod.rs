@@ -6,7 +6,6 @@
 //! `Tsunami_Landslide.txt`, `Floating_Bodies.txt`) and the motion files they name.
 //! SPHysics: `movingObjects_2D`, `iopt_movingObject`.
 
-pub mod contact;
 pub mod floating;
 pub mod gate;
 pub mod paddle;

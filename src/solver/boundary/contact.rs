@@ -7,7 +7,7 @@
 //! SPHysics: the boundary–boundary branches of `celij_BC_Dalrymple_FloatingBodies_2D` and
 //! `monaghanBC_FloatingBodies_2D`.
 
-use crate::solver::boundary::{Model, Walls};
+use super::{Model, Walls};
 use crate::solver::kernel::Kernel;
 use crate::solver::neighbours::Periodic;
 use crate::solver::State;
