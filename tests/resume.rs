@@ -58,8 +58,19 @@ fn copy_dir(from: &Path, to: &Path) {
 
 /// Generates `case` (with `edit` applied to its INDAT), runs it whole in one folder and in
 /// another stops it after `stop` steps and resumes it; the two must agree byte for byte.
-fn stop_and_resume(case: &Path, dim: sphysics::io::Dim, tag: &str, stop: u64, fixes: Fixes) {
+/// Returns the names of the files compared.
+fn stop_and_resume(
+    case: &Path,
+    dim: sphysics::io::Dim,
+    tag: &str,
+    stop: u64,
+    fixes: Fixes,
+    edit: impl Fn(&mut Indat),
+) -> Vec<String> {
     let (_, full) = common::generate_into(case, dim, &format!("resume_{tag}"));
+    let mut d = Indat::read(&full.join("INDAT")).unwrap();
+    edit(&mut d);
+    d.write(&full.join("INDAT")).unwrap();
     let part = full.with_extension("part");
     copy_dir(&full, &part);
     let opts = |dir: &PathBuf| RunOptions {
@@ -83,8 +94,10 @@ fn stop_and_resume(case: &Path, dim: sphysics::io::Dim, tag: &str, stop: u64, fi
     .unwrap();
     assert!(second.steps > 0);
     same_outputs(&full, &part);
+    let compared = outputs(&full);
     let _ = std::fs::remove_dir_all(&full);
     let _ = std::fs::remove_dir_all(&part);
+    compared
 }
 
 #[test]
@@ -98,6 +111,7 @@ fn every_integrator_resumes_to_the_identical_files() {
         "pc",
         7,
         Fixes::default(),
+        |_| {},
     );
     for (id, fixes) in [
         ("A2", Fixes::default()),
@@ -116,7 +130,7 @@ fn every_integrator_resumes_to_the_identical_files() {
         } else {
             f.join(format!("sphysics2d_options/{id}/case/{id}_early.txt"))
         };
-        stop_and_resume(&case, two, id, 9, fixes);
+        stop_and_resume(&case, two, id, 9, fixes, |_| {});
     }
 }
 
@@ -125,36 +139,18 @@ fn the_rough_flume_resumes_with_its_force_balance() {
     // Drag, mixing-length SPS, shifting and summation walls: a 3D case whose FLUME_FORCES
     // rows carry running sums across the checkpoint.
     let case = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/flume_ci.txt");
-    let (_, full) = common::generate_into(&case, sphysics::io::Dim::Three, "resume_flume");
-    let mut d = Indat::read(&full.join("INDAT")).unwrap();
-    d.tmax = 0.004;
-    d.out = 0.001;
-    d.trec_ini = 0.0;
-    d.write(&full.join("INDAT")).unwrap();
-    let part = full.with_extension("part");
-    copy_dir(&full, &part);
-    run(&RunOptions {
-        dir: full.clone(),
-        ..Default::default()
-    })
-    .unwrap();
-    let steps = run(&RunOptions {
-        dir: part.clone(),
-        max_steps: Some(25),
-        ..Default::default()
-    })
-    .unwrap()
-    .steps;
-    assert_eq!(steps, 25);
-    run(&RunOptions {
-        dir: part.clone(),
-        resume: true,
-        ..Default::default()
-    })
-    .unwrap();
-    same_outputs(&full, &part);
-    let _ = std::fs::remove_dir_all(&full);
-    let _ = std::fs::remove_dir_all(&part);
+    stop_and_resume(
+        &case,
+        sphysics::io::Dim::Three,
+        "flume",
+        25,
+        Fixes::default(),
+        |d| {
+            d.tmax = 0.004;
+            d.out = 0.001;
+            d.trec_ini = 0.0;
+        },
+    );
 }
 
 #[test]
@@ -163,36 +159,19 @@ fn a_floating_body_resumes_to_the_identical_files() {
     // (docs/solver/floating-bodies.md §4), with the symplectic scheme and the predictor–corrector.
     let case = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/floating_tank.txt");
     for algorithm in [3, 1] {
-        let tag = format!("resume_floating_{algorithm}");
-        let (_, full) = common::generate_into(&case, sphysics::io::Dim::Two, &tag);
-        let mut d = Indat::read(&full.join("INDAT")).unwrap();
-        d.i_algorithm = algorithm;
-        d.tmax = 0.03;
-        d.out = 0.01;
-        d.write(&full.join("INDAT")).unwrap();
-        let part = full.with_extension("part");
-        copy_dir(&full, &part);
-        run(&RunOptions {
-            dir: full.clone(),
-            ..Default::default()
-        })
-        .unwrap();
-        run(&RunOptions {
-            dir: part.clone(),
-            max_steps: Some(77),
-            ..Default::default()
-        })
-        .unwrap();
-        run(&RunOptions {
-            dir: part.clone(),
-            resume: true,
-            ..Default::default()
-        })
-        .unwrap();
-        assert!(outputs(&full).contains(&"Floating_Bodies.RESTART".to_string()));
-        same_outputs(&full, &part);
-        let _ = std::fs::remove_dir_all(&full);
-        let _ = std::fs::remove_dir_all(&part);
+        let compared = stop_and_resume(
+            &case,
+            sphysics::io::Dim::Two,
+            &format!("floating_{algorithm}"),
+            77,
+            Fixes::default(),
+            |d| {
+                d.i_algorithm = algorithm;
+                d.tmax = 0.03;
+                d.out = 0.01;
+            },
+        );
+        assert!(compared.contains(&"Floating_Bodies.RESTART".to_string()));
     }
 }
 
