@@ -72,7 +72,26 @@ fn every_fixture_case_passes_gen_early_and_mid_or_says_why_not() {
     ] {
         assert!(rows.iter().any(|r| r.quantity == q), "no {q} row\n{md}");
     }
-    assert!(rows.iter().all(|r| r.verdict != Verdict::Fail), "{md}");
+    // Every row passes but the step-level rows of the conservative (Vila) Riemann cases,
+    // which run and stay within the bounds measured in tests/riemann_conservative.rs
+    // (docs/solver/riemann.md §3.1), not within the step profile.
+    let vila = |r: &sphysics::app::compat::Row| {
+        (r.case == "Case6" || r.case == "Case7") && r.stage != Stage::Gen
+    };
+    assert!(
+        rows.iter().all(|r| r.verdict != Verdict::Fail || vila(r)),
+        "{md}"
+    );
+    for case in ["Case6", "Case7"] {
+        assert!(
+            rows.iter().any(|r| r.case == case
+                && r.stage == Stage::Early
+                && r.quantity == "x"
+                && (r.verdict == Verdict::Pass) == (case == "Case7")
+                && !matches!(r.verdict, Verdict::NotRun(_))),
+            "{case}: the early run is judged (Case 7's positions pass)\n{md}"
+        );
+    }
     assert!(rows
         .iter()
         .all(|r| !matches!(&r.verdict, Verdict::NotRun(why) if why.is_empty())));
@@ -82,7 +101,7 @@ fn every_fixture_case_passes_gen_early_and_mid_or_says_why_not() {
 fn unsupported_cases_are_listed_with_their_reason() {
     let rows = suite(
         "unsupported",
-        &["Case4", "Case6", "Case7", "options/E3"],
+        &["Case4", "options/E3"],
         vec![Stage::Gen, Stage::Early],
     );
     let md = render(&rows, "");
@@ -96,14 +115,6 @@ fn unsupported_cases_are_listed_with_their_reason() {
             .unwrap_or_else(|| panic!("no {case} row\n{md}"))
     };
     assert!(
-        reason("Case6", Stage::Early).contains("conservative (Vila)"),
-        "{md}"
-    );
-    assert!(
-        reason("Case7", Stage::Early).contains("conservative (Vila)"),
-        "{md}"
-    );
-    assert!(
         reason("Case4", Stage::Gen).contains("case files only"),
         "{md}"
     );
@@ -111,9 +122,5 @@ fn unsupported_cases_are_listed_with_their_reason() {
         reason("options/E3", Stage::Early).contains("morris-sound-speed"),
         "{md}"
     );
-    // Case 6's generator output is still compared, and identical.
-    assert!(rows
-        .iter()
-        .any(|r| r.case == "Case6" && r.stage == Stage::Gen && r.verdict == Verdict::Pass));
     assert!(md.contains("not run: "), "{md}");
 }

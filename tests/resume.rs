@@ -294,3 +294,20 @@ fn twenty_kills_then_resume_reach_the_uninterrupted_end_state() {
     let _ = std::fs::remove_dir_all(&full);
     let _ = std::fs::remove_dir_all(&part);
 }
+
+#[test]
+fn the_conservative_riemann_solver_resumes_to_the_identical_files() {
+    // Volume, mass and momentum of the Vila steppers and the MUSCL gradients of the last
+    // evaluation cross the checkpoint; Case 6 (three floating boxes), both schemes.
+    let case = common::fixtures().join("sphysics2d/Case6/case/Case6_early.txt");
+    for algorithm in [3, 1] {
+        stop_and_resume(
+            &case,
+            sphysics::io::Dim::Two,
+            &format!("vila_{algorithm}"),
+            13,
+            Fixes::default(),
+            |d| d.i_algorithm = algorithm,
+        );
+    }
+}

@@ -216,22 +216,3 @@ fn case3_repulsive_walls_and_flap_early_match_the_fortran() {
     );
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
-
-#[test]
-fn case6_is_refused_for_its_riemann_solver_not_for_its_bodies() {
-    // Case 6's floating boxes are simulated (docs/solver/floating-bodies.md); its conservative
-    // (Vila) Riemann solver is not yet, and the refusal names that record.
-    let root = common::fixtures().join("sphysics2d/Case6");
-    let dir = generate(&root.join("case/Case6_early.txt"), "Case6_refuse");
-    let e = run(&RunOptions {
-        dir: dir.clone(),
-        ..Default::default()
-    })
-    .unwrap_err()
-    .to_string();
-    assert!(
-        e.contains("INDAT:41") && e.contains("conservative (Vila)"),
-        "{e}"
-    );
-    let _ = std::fs::remove_dir_all(&dir);
-}

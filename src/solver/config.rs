@@ -420,12 +420,21 @@ impl RunConfig {
             )
         })?;
         if riemann == RiemannSolver::Conservative {
-            return Err(Error::Unsupported {
-                location: Location::new(file, 41),
-                message: "the conservative (Vila) Riemann solver is not simulated yet; the \
-                          non-conservative one (Parshikov, iRiemannSolver = 2) is"
-                    .into(),
-            });
+            // SPHysics builds its conservative pair routines for repulsive walls only, and
+            // its conservative steppers for the predictor-corrector and symplectic schemes.
+            let why = if boundary != Boundary::Repulsive {
+                Some("runs with repulsive walls (iBC = 1) only, as in SPHysics")
+            } else if matches!(algorithm, Algorithm::Verlet | Algorithm::Beeman) {
+                Some("integrates with the predictor-corrector (1) or symplectic (3) scheme only")
+            } else {
+                None
+            };
+            if let Some(why) = why {
+                return Err(Error::Unsupported {
+                    location: Location::new(file, 41),
+                    message: format!("the conservative (Vila) Riemann solver {why}"),
+                });
+            }
         }
         let kernel = Kernel::from_code(d.i_kernel)
             .ok_or_else(|| bad(file, 1, "i_kernel", d.i_kernel, "1, 2, 3 or 5"))?;
@@ -463,6 +472,19 @@ impl RunConfig {
             }),
             block: r,
         });
+        if riemann == RiemannSolver::Conservative
+            && matches!(
+                viscosity,
+                Viscosity::LaminarSps | Viscosity::MixingLengthSps
+            )
+        {
+            return Err(Error::Unsupported {
+                location: Location::new(file, 4),
+                message: "the conservative (Vila) Riemann solver takes no SPS stress \
+                          (i_viscos 3 or 4), as in SPHysics"
+                    .into(),
+            });
+        }
         if viscosity == Viscosity::MixingLengthSps
             && rough.as_ref().and_then(|r| r.mixing).is_none()
         {

@@ -10,7 +10,7 @@ use super::filter;
 use super::forces::{self, Gathered, PassConsts};
 use super::kernel::{CubicSpline, Gaussian, Kernel, Quadratic, Wendland};
 use super::neighbours::{Neighbours, Periodic};
-use super::riemann::Parshikov;
+use super::riemann::{Parshikov, Vila};
 use super::shifting::{self, Shift, Shifting};
 use super::viscosity::{Artificial, Laminar, LaminarMixingSps, LaminarSps, Viscosity};
 use super::State;
@@ -279,6 +279,14 @@ fn with_boundary<K: Kernel, const D: usize>(
                 cfg,
                 k,
                 [name, "repulsive walls + Parshikov Riemann solver"],
+                pc,
+            )
+        }
+        (options::Boundary::Repulsive, options::RiemannSolver::Conservative) => {
+            with_correction::<K, Vila, D>(
+                cfg,
+                k,
+                [name, "repulsive walls + Vila Riemann solver"],
                 pc,
             )
         }

@@ -155,6 +155,7 @@ impl<const D: usize> Record<D> for NearSps<D> {
 struct Rates<const D: usize> {
     acc: SVector<f64, D>,
     rdot: f64,
+    wdot: f64,
     tedot: f64,
     ux: SVector<f64, D>,
     visc_dt: f64,
@@ -237,7 +238,7 @@ fn pair_rates<
 ) -> Vec<Rates<D>> {
     let rk = pc.riemann;
     // MUSCL: the gradients of the previous force evaluation (none on the first).
-    let muscl = B::PARSHIKOV && rk.tvd && !s.grad_v.is_empty();
+    let muscl = B::RIEMANN && rk.tvd && !s.grad_v.is_empty();
     let visc_wall = walls.consts.visc_wall;
     let n = s.len();
     let near: Vec<R> = (0..n).into_par_iter().map(|a| R::of(s, a)).collect();
@@ -251,6 +252,7 @@ fn pair_rates<
             let mut r = Rates {
                 acc: SVector::zeros(),
                 rdot: 0.0,
+                wdot: 0.0,
                 tedot: 0.0,
                 ux: SVector::zeros(),
                 visc_dt: 0.0,
@@ -302,7 +304,7 @@ fn pair_rates<
                     let m_b = q.m;
                     let gdv = g.dot(&dv);
                     // The pressure term's factor, the continuity term and the pressure work.
-                    let (p_v, drho, work) = if B::PARSHIKOV {
+                    let (p_v, drho, work) = if B::RIEMANN {
                         // The star state along e = (x_b − x_a)/r, left = a, right = b.
                         let e = -d / dist;
                         let (mut rl, mut rr) = (pa.rho, q.rho);
@@ -329,11 +331,28 @@ fn pair_rates<
                             };
                             Side { rho, u, p, c }
                         };
-                        let (us, ps) = riemann::star(side(rl, ul, &pa), side(rr, ur, q), &rk);
-                        let f = 2.0 * ps / (pa.rho * q.rho);
-                        // (u* e − v_a)·g: the star velocity relative to a.
-                        let rel = (us * e - pa.v).dot(&g);
-                        (f, -(2.0 * pa.rho * q.vol * rel), -f * rel)
+                        let (sl, sr) = (side(rl, ul, &pa), side(rr, ur, q));
+                        if B::VILA {
+                            // The fluxes through the interface moving with the pair's mean
+                            // velocity v0 (guide eqs. 1.44b–d): per unit volume of a.
+                            let v0 = 0.5 * (pa.v + q.v);
+                            let xi = v0.dot(&e);
+                            let h = riemann::hllc(sl, sr, xi, &rk);
+                            let vk = if h.left { pa.v } else { q.v };
+                            let v_a = vk + (h.u - vk.dot(&e)) * e;
+                            let flux = h.rho * (v_a - v0).dot(&g);
+                            let wb2 = 2.0 * q.vol;
+                            r.rdot -= pa.vol * wb2 * flux;
+                            r.wdot -= pa.vol * q.vol * gdv;
+                            r.acc -= (wb2 / pa.rho) * (h.p * g + flux * v_a);
+                            (0.0, 0.0, 0.0)
+                        } else {
+                            let (us, ps) = riemann::star(sl, sr, &rk);
+                            let f = 2.0 * ps / (pa.rho * q.rho);
+                            // (u* e − v_a)·g: the star velocity relative to a.
+                            let rel = (us * e - pa.v).dot(&g);
+                            (f, -(2.0 * pa.rho * q.vol * rel), -f * rel)
+                        }
                     } else {
                         let mut p_v = pa.pr + q.pr;
                         if let Some(wdp) = tensile {
@@ -363,10 +382,10 @@ fn pair_rates<
                     if C::CODE == 1 && b >= nb {
                         r.shepard += w * q.vol;
                     }
-                    if V::SPS || (B::PARSHIKOV && rk.tvd) {
+                    if V::SPS || (B::RIEMANN && rk.tvd) {
                         r.grad -= q.vol * dv * g.transpose();
                     }
-                    if B::PARSHIKOV && rk.tvd {
+                    if B::RIEMANN && rk.tvd {
                         r.grad_rho -= q.vol * (pa.rho - q.rho) * g;
                     }
                 },
@@ -421,7 +440,10 @@ fn finish<K: Kernel, C: Correction<D>, V: Viscosity<D>, B: Model, const D: usize
             visc_dt = r.visc_dt;
         }
     }
-    if B::PARSHIKOV && pc.riemann.tvd {
+    if B::VILA {
+        s.wdot = rates.iter().map(|r| r.wdot).collect();
+    }
+    if B::RIEMANN && pc.riemann.tvd {
         // Kept for the next evaluation's reconstruction (fluid only; boundary rows are zero).
         s.grad_v = rates.iter().map(|r| r.grad).collect();
         s.grad_rho = rates.iter().map(|r| r.grad_rho).collect();

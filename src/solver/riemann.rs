@@ -6,6 +6,10 @@
 //! `approx_RiemannSolver_NonConservative_2D`, `limiter_betaMinMod_2D`, and the
 //! `celij/self_BC_Monaghan_Riemann` pair routines (repulsive walls only: with dynamic
 //! boundaries SPHysics compiles the ordinary pair routines, so the option has no effect).
+//! And the conservative formulation after Vila: the HLLC solution of the same problem
+//! sampled on the interface moving with the pair's mean velocity gives the mass and
+//! momentum fluxes between the pair ([`hllc`]). SPHysics: `iRiemannSolver` = 1,
+//! `approx_RiemannSolver_Conservative_2D`.
 
 use super::boundary::Model;
 
@@ -16,6 +20,16 @@ pub struct Parshikov;
 impl Model for Parshikov {
     const REPULSIVE: bool = true;
     const PARSHIKOV: bool = true;
+}
+
+/// Repulsive walls with the Vila (conservative) Riemann solver in fluid–fluid pairs: the
+/// pass gives mass, volume and momentum rates of the conserved variables
+/// (docs/solver/riemann.md §3). SPHysics: `iBC` = 1, `iRiemannSolver` = 1.
+pub struct Vila;
+
+impl Model for Vila {
+    const REPULSIVE: bool = true;
+    const VILA: bool = true;
 }
 
 /// The constants of the Riemann star state, from INDAT. SPHysics: `B`, `rho0`, `gamma`,
@@ -73,22 +87,104 @@ pub fn limited(da: f64, db: f64, beta: f64, jump: f64) -> f64 {
 /// and the right state `r` (particle b) (docs/solver/riemann.md §1).
 #[inline(always)]
 pub fn star(l: Side, r: Side, k: &RiemannConsts) -> (f64, f64) {
+    let (u, p, _) = star_rho(l, r, k);
+    (u, p)
+}
+
+/// [`star`] with the star density ρ* of the Tait estimate (0 for the acoustic one, which
+/// has none).
+#[inline(always)]
+fn star_rho(l: Side, r: Side, k: &RiemannConsts) -> (f64, f64, f64) {
     if k.tait {
         let g1 = f64::from(k.gamma - 1);
         let u = 0.5 * (l.u + r.u) + (l.c - r.c) / g1;
         let c = (0.5 * (l.c + r.c) + 0.25 * g1 * (l.u - r.u)).max(0.0);
         let rho = k.rho0 * (c / k.cs0).cbrt();
-        (u, k.b * ((rho / k.rho0).powi(k.gamma) - 1.0))
+        (u, k.b * ((rho / k.rho0).powi(k.gamma) - 1.0), rho)
     } else {
         let (zl, zr) = (l.rho * l.c, r.rho * r.c);
         let z = zl + zr;
         if z <= 0.0 {
-            return (0.5 * (l.u + r.u), 0.5 * (l.p + r.p));
+            return (0.5 * (l.u + r.u), 0.5 * (l.p + r.p), 0.0);
         }
         (
             (zl * l.u + zr * r.u + l.p - r.p) / z,
             (zr * l.p + zl * r.p - zl * zr * (r.u - l.u)) / z,
+            0.0,
         )
+    }
+}
+
+/// What the HLLC solution holds on the interface: density, velocity along the line,
+/// pressure, and whether the state is the left side's (its tangential velocity is then
+/// particle a's, else b's).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// ρ_A.
+    pub rho: f64,
+    /// The velocity along the line from a to b.
+    pub u: f64,
+    /// p_A.
+    pub p: f64,
+    /// The left (a) side's state.
+    pub left: bool,
+}
+
+/// The HLLC solution of the problem between `l` and `r` sampled at x/t = `xi` (the
+/// interface's own velocity along the line): the star state (u*, P*, ρ*) of [`star`], the
+/// wave speeds S_L = u_L − c_L q_L, S_R = u_R + c_R q_R with q_K = 1 for a rarefaction and
+/// √(ρ*/ρ_K · (P* − P_K)/((ρ* − ρ_K) c_K²)) for a shock (Tait; 1 for the acoustic estimate),
+/// and the star densities ρ_K (S_K − u_K)/(S_K − u*) (guide eqs. 1.45–1.48;
+/// docs/solver/riemann.md §3). Seen from b (sides and velocities mirrored) it is the same
+/// state, so the pair's fluxes cancel.
+#[inline(always)]
+pub fn hllc(l: Side, r: Side, xi: f64, k: &RiemannConsts) -> Sample {
+    let (us, ps, rs) = star_rho(l, r, k);
+    let q = |s: &Side| {
+        if ps <= s.p || rs <= s.rho || s.c <= 0.0 {
+            1.0
+        } else {
+            (rs / s.rho * (ps - s.p) / ((rs - s.rho) * s.c * s.c)).sqrt()
+        }
+    };
+    let sl = l.u - l.c * q(&l);
+    let sr = r.u + r.c * q(&r);
+    let star_side = |s: &Side, sk: f64| {
+        let den = sk - us;
+        if den == 0.0 {
+            s.rho
+        } else {
+            s.rho * (sk - s.u) / den
+        }
+    };
+    if xi <= sl {
+        Sample {
+            rho: l.rho,
+            u: l.u,
+            p: l.p,
+            left: true,
+        }
+    } else if xi <= us {
+        Sample {
+            rho: star_side(&l, sl),
+            u: us,
+            p: ps,
+            left: true,
+        }
+    } else if xi < sr {
+        Sample {
+            rho: star_side(&r, sr),
+            u: us,
+            p: ps,
+            left: false,
+        }
+    } else {
+        Sample {
+            rho: r.rho,
+            u: r.u,
+            p: r.p,
+            left: false,
+        }
     }
 }
 
@@ -147,6 +243,39 @@ mod tests {
             (u2 + u3).abs() < 1e-12 && (p2 - p3).abs() < 1e-9,
             "{u2} {u3} {p2} {p3}"
         );
+    }
+
+    #[test]
+    fn hllc_is_the_same_state_seen_from_either_side() {
+        let k = tait();
+        let (a, b) = (side(1002.0, 0.3, &k), side(1000.5, -0.1, &k));
+        let xi = 0.5 * (a.u + b.u);
+        let s = hllc(a, b, xi, &k);
+        let mirror = |x: Side| Side { u: -x.u, ..x };
+        let t = hllc(mirror(b), mirror(a), -xi, &k);
+        assert!(s.left != t.left, "{s:?} {t:?}");
+        assert!(
+            (s.rho - t.rho).abs() < 1e-9 && (s.u + t.u).abs() < 1e-12,
+            "{s:?} {t:?}"
+        );
+        assert!((s.p - t.p).abs() < 1e-6, "{s:?} {t:?}");
+        // Subsonic: the interface lies in the star region, denser than either side when
+        // the two approach.
+        assert!(s.rho > a.rho.max(b.rho) && s.u == star(a, b, &k).0, "{s:?}");
+    }
+
+    #[test]
+    fn hllc_of_equal_states_carries_no_mass_through_the_moving_interface() {
+        let k = tait();
+        let a = side(1001.0, 0.25, &k);
+        let s = hllc(a, a, a.u, &k);
+        assert!(
+            (s.u - a.u).abs() < 1e-12 && (s.rho - a.rho).abs() < 1e-9,
+            "{s:?}"
+        );
+        // Supersonic interface speed: the upwind state itself.
+        let t = hllc(a, side(1000.0, 0.0, &k), -1e3, &k);
+        assert_eq!((t.rho, t.u, t.left), (a.rho, a.u, true));
     }
 
     #[test]

@@ -31,8 +31,12 @@ pub struct State<const D: usize> {
     pub iflag: Vec<u8>,
     /// Acceleration without gravity (pair sum) (SPHysics: `ax`, `az`), then with gravity (SPHysics: `udot`).
     pub acc: Vec<SVector<f64, D>>,
-    /// Density rate (SPHysics: `rdot`).
+    /// Density rate (SPHysics: `rdot`); with the conservative Riemann solver the mass rate
+    /// d(ωρ)/dt.
     pub rdot: Vec<f64>,
+    /// Volume rate dω/dt (the conservative Riemann solver only; empty otherwise).
+    /// SPHysics: dω/dt of guide eq. 1.44b.
+    pub wdot: Vec<f64>,
     /// Thermal-energy rate (SPHysics: `TEdot`).
     pub tedot: Vec<f64>,
     /// XSPH correction ε Σ … (SPHysics: `xcor`, `zcor`).
@@ -80,6 +84,7 @@ impl<const D: usize> State<D> {
             iflag: vec![1; n],
             acc: vec![SVector::zeros(); n],
             rdot: vec![0.0; n],
+            wdot: Vec::new(),
             tedot: vec![0.0; n],
             xcor: vec![SVector::zeros(); n],
             tau: vec![SMatrix::zeros(); n],

@@ -3,13 +3,24 @@
 
 use super::checkpoint::{Reader, Writer};
 use super::hooks::{Hooks, Update};
-use super::integrator::{Beeman, Integrator, PredictorCorrector, Symplectic, Verlet};
+use super::integrator::{
+    Beeman, Conservative, Integrator, PredictorCorrector, Scheme, Symplectic, Verlet,
+};
 use super::step::Core;
 use crate::error::Result;
-use crate::io::options::Algorithm;
+use crate::io::options::{Algorithm, RiemannSolver};
 
 /// The time integrator of a run, on `core`'s initial state.
 pub fn integrator<const D: usize>(core: &Core<D>) -> Box<dyn Integrator<D>> {
+    if core.cfg.riemann == RiemannSolver::Conservative {
+        // The configuration admits the predictor-corrector and symplectic schemes only.
+        let scheme = if core.cfg.algorithm == Algorithm::PredictorCorrector {
+            Scheme::PredictorCorrector
+        } else {
+            Scheme::Symplectic
+        };
+        return Box::new(Conservative::new(core, scheme));
+    }
     match core.cfg.algorithm {
         Algorithm::PredictorCorrector => Box::new(PredictorCorrector::new(core)),
         Algorithm::Verlet => Box::new(Verlet::new(core)),

@@ -31,6 +31,12 @@ pub trait Model: Send + Sync + 'static {
     const REPULSIVE: bool;
     /// Fluid–fluid pairs use the Parshikov Riemann star state ([`crate::solver::riemann`]).
     const PARSHIKOV: bool = false;
+    /// Fluid–fluid pairs exchange the Vila (conservative) Riemann fluxes: the pass gives the
+    /// mass rate d(ωρ)/dt in `rdot` and the volume rate dω/dt in `wdot`
+    /// ([`crate::solver::riemann::hllc`]).
+    const VILA: bool = false;
+    /// Either Riemann formulation (the pass keeps gradients for the MUSCL reconstruction).
+    const RIEMANN: bool = Self::PARSHIKOV || Self::VILA;
 }
 
 /// Dynamic boundary particles (DBC): full SPH particles in the pair sweep. SPHysics: `iBC` = 2.

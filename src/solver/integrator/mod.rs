@@ -6,11 +6,13 @@
 //! [`crate::solver::stepper::integrator`], called once per step. SPHysics: `i_algorithm`.
 
 mod beeman;
+mod conservative;
 mod predictor_corrector;
 mod symplectic;
 mod verlet;
 
 pub use beeman::Beeman;
+pub use conservative::{Conservative, Scheme};
 pub use predictor_corrector::PredictorCorrector;
 pub use symplectic::Symplectic;
 pub use verlet::Verlet;
