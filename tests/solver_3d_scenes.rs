@@ -1,6 +1,7 @@
 //! Issue 38, 3D: the guide's 3D test cases with repulsive walls and moving objects — Case 3
 //! (piston-flap paddle), Case 4 (sliding wedge) and Case 7 (paddle driven by
-//! `FocusWavePaddle.dat`, Parshikov Riemann solver with TVD) — generate and run without a
+//! `FocusWavePaddle.dat`, Parshikov Riemann solver with TVD), and Case 6 (floating boxes, the
+//! Vila Riemann solver) — generate and run without a
 //! health-check stop, keep their mass exactly, and move their paddle or wedge particles on
 //! the prescribed path to 1e-6 m. Run with a fixed time step (INDAT's initial dt) so that the
 //! step-start time of the last step is known exactly: (N − 1) REAL(4) additions of dt.
@@ -126,6 +127,44 @@ fn case7_3d_table_paddle_follows_its_file() {
         .cloned()
         .fold(f64::NEG_INFINITY, f64::max);
     let parked = (nb..end.len()).filter(|&k| end.x[k] > xmax).count();
+    assert_eq!(parked, 0, "fluid particles left the tank");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Case6_3D: two floating boxes with the conservative (Vila) Riemann solver and a piston-flap
+/// paddle, periodic in y: the total fluid mass is kept while mass moves between particles,
+/// each box stays rigid (its particles' distances to its first particle to 3e-7 m, what the
+/// PART file's eight digits resolve) and has
+/// moved, and no fluid left the tank.
+#[test]
+fn case6_3d_floating_boxes_with_the_vila_solver() {
+    use sphysics::io::floating::FloatingBodies;
+    let (dir, ini, d, _) = run_case("Case6_3D");
+    let end = Particles::read(&dir.join("EPART"), None).unwrap();
+    let nb = d.nb as usize;
+    let (m0, m1): (f64, f64) = (ini.m[nb..].iter().sum(), end.m[nb..].iter().sum());
+    assert!((m1 - m0).abs() <= 1e-6 * m0, "fluid mass {m0} -> {m1}");
+    assert!(ini.m[nb..] != end.m[nb..], "the particle masses evolve");
+    assert_eq!(ini.m[..nb], end.m[..nb], "boundary masses are fixed");
+    let f = FloatingBodies::read(&dir.join("Floating_Bodies.txt")).unwrap();
+    assert_eq!(f.bodies.len(), 2);
+    // The bodies follow the fixed and moving boundary (nbfm of them); each ends at its nb_FB.
+    let mut start = f.nbfm as usize;
+    for b in &f.bodies {
+        let r = start..b.nb_fb as usize;
+        start = r.end;
+        assert!(r.len() > 8, "body {}: {r:?}", b.index);
+        let p = |t: &Particles, k: usize| nalgebra::Vector3::new(t.x[k], t.y[k], t.z[k]);
+        let mut moved = 0.0f64;
+        for k in r.clone() {
+            let (a, e) = (p(&ini, k) - p(&ini, r.start), p(&end, k) - p(&end, r.start));
+            let d = (a.norm() - e.norm()).abs();
+            assert!(d <= 3e-7, "body {}: not rigid ({d:e} m)", b.index);
+            moved = moved.max((p(&end, k) - p(&ini, k)).norm());
+        }
+        assert!(moved > 1e-7, "body {} did not move", b.index);
+    }
+    let parked = (nb..end.len()).filter(|&k| end.x[k] > 2.75).count();
     assert_eq!(parked, 0, "fluid particles left the tank");
     let _ = std::fs::remove_dir_all(&dir);
 }
