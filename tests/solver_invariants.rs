@@ -1,6 +1,6 @@
 //! Invariants of the solver's building blocks (issue 4): momentum conservation of the pair
-//! pass in a fully periodic box without gravity or walls, and the vorticity of a solid-body
-//! rotation. (Kernel integrals are unit tests in `src/solver/kernel.rs`.)
+//! pass in a fully periodic box without gravity or walls (with the ordinary, the Parshikov and
+//! the Vila pair terms; the last also its mass), and the vorticity of a solid-body rotation. (Kernel integrals are unit tests in `src/solver/kernel.rs`.)
 
 mod common;
 
@@ -9,7 +9,8 @@ use sphysics::solver::correction::NoCorrection;
 use sphysics::solver::forces::{pass, vorticity, PassConsts};
 use sphysics::solver::kernel::{CubicSpline, Kernel, Wendland};
 use sphysics::solver::neighbours::{build, Periodic};
-use sphysics::solver::viscosity::Artificial;
+use sphysics::solver::riemann::{Parshikov, RiemannConsts, Vila};
+use sphysics::solver::viscosity::{Artificial, Laminar};
 use sphysics::solver::State;
 
 /// A jittered lattice of n×n fluid particles in a periodic [0, L)² box.
@@ -119,45 +120,82 @@ fn periodic_box_conserves_momentum_over_1000_steps() {
     assert!(rel < 1e-12, "momentum drift {rel:e}: {p0:?} -> {p1:?}");
 }
 
-/// The Parshikov Riemann pair terms with the MUSCL reconstruction (issue 38): the star state
-/// of a pair seen from b is the mirror of the one seen from a (u* → −u*, the same P*, the
-/// limiter odd in its arguments), so the pair forces cancel and a periodic box without walls
-/// or gravity keeps its momentum.
-#[test]
-fn parshikov_riemann_pairs_conserve_momentum() {
-    use sphysics::solver::riemann::{Parshikov, RiemannConsts};
-    use sphysics::solver::viscosity::Laminar;
+/// A periodic box for the Riemann pair terms: the jittered lattice of [`periodic_state`] with
+/// Tait sound speeds, its period, kernel, laminar viscosity and pass constants (B = 1e4, TVD,
+/// β = 1.3, XSPH ε = `eps`).
+struct RiemannBox {
+    s: State<2>,
+    per: Periodic<2>,
+    k: CubicSpline,
+    visc: Laminar,
+    pc: PassConsts,
+    eta2: f64,
+    l: f64,
+    h: f64,
+    b: f64,
+    cs0: f64,
+}
+
+fn riemann_box(seed: u64, eps: f64) -> RiemannBox {
     let (n, dx) = (24, 0.01);
     let l = n as f64 * dx;
     let h = 1.3 * dx;
-    let mut s = periodic_state(n, dx, 11);
+    let mut s = periodic_state(n, dx, seed);
     let b = 1e4;
     let cs0 = (7.0 * b / 1000.0f64).sqrt();
     for a in 0..s.len() {
         let q = s.rho[a] / 1000.0;
         s.c[a] = cs0 * q * q * q;
     }
-    let per = Periodic {
-        length: [l, l],
-        min: [0.0, 0.0],
-    };
-    let k = CubicSpline::new(h, 2);
     let eta2 = 0.01 * h * h;
-    let visc = Laminar { nu: 1e-6, eta2 };
-    let pc = PassConsts {
-        eps: 0.5,
-        smag: 0.0,
-        blin: 0.0,
-        riemann: RiemannConsts {
-            b,
-            rho0: 1000.0,
-            gamma: 7,
-            cs0,
-            tvd: true,
-            beta: 1.3,
-            tait: true,
+    RiemannBox {
+        s,
+        per: Periodic {
+            length: [l, l],
+            min: [0.0, 0.0],
         },
-    };
+        k: CubicSpline::new(h, 2),
+        visc: Laminar { nu: 1e-6, eta2 },
+        pc: PassConsts {
+            eps,
+            smag: 0.0,
+            blin: 0.0,
+            riemann: RiemannConsts {
+                b,
+                rho0: 1000.0,
+                gamma: 7,
+                cs0,
+                tvd: true,
+                beta: 1.3,
+                tait: true,
+            },
+        },
+        eta2,
+        l,
+        h,
+        b,
+        cs0,
+    }
+}
+
+/// The Parshikov Riemann pair terms with the MUSCL reconstruction (issue 38): the star state
+/// of a pair seen from b is the mirror of the one seen from a (u* → −u*, the same P*, the
+/// limiter odd in its arguments), so the pair forces cancel and a periodic box without walls
+/// or gravity keeps its momentum.
+#[test]
+fn parshikov_riemann_pairs_conserve_momentum() {
+    let RiemannBox {
+        mut s,
+        per,
+        k,
+        visc,
+        pc,
+        eta2,
+        l,
+        h,
+        b,
+        cs0,
+    } = riemann_box(11, 0.5);
     let p0 = momentum(&s);
     let dt = 1e-5;
     let active = vec![true; s.len()];
@@ -207,6 +245,91 @@ fn parshikov_riemann_pairs_conserve_momentum() {
     let p1 = momentum(&s);
     let rel = (p1 - p0).norm() / scale(&s);
     assert!(rel < 1e-12, "momentum drift {rel:e}: {p0:?} -> {p1:?}");
+}
+
+/// Σ over the particles, and Σ of the magnitudes (the scale a sum's cancellation is judged by).
+fn net<T: Copy>(v: &[T], f: impl Fn(T) -> SVector<f64, 2>) -> (SVector<f64, 2>, f64) {
+    v.iter().fold((SVector::zeros(), 0.0), |(s, m), &x| {
+        let y = f(x);
+        (s + y, m + y.norm())
+    })
+}
+
+/// The Vila (conservative) Riemann fluxes (issue 38, docs/solver/riemann.md §3): with gravity
+/// off and no walls, every pair's mass and momentum fluxes cancel: Σ d(ωρ)/dt = 0
+/// and Σ d(ωρv)/dt = 0 to rounding, at every step of a run of the conserved variables,
+/// MUSCL reconstruction included (the HLLC state seen from b is a's mirrored).
+#[test]
+fn vila_fluxes_conserve_mass_and_momentum() {
+    let RiemannBox {
+        mut s,
+        per,
+        k,
+        visc,
+        pc,
+        eta2,
+        l,
+        h,
+        b,
+        cs0,
+    } = riemann_box(7, 0.0);
+    let active = vec![true; s.len()];
+    let walls = sphysics::solver::boundary::Walls::default();
+    let m_start = s.m.clone();
+    let mass0: f64 = s.m.iter().sum();
+    let dt = 1e-5;
+    for step in 0..200 {
+        let nl = build(&s.x, &active, 2.0 * h, &per, 0);
+        pass::<CubicSpline, NoCorrection, Laminar, Vila, 2>(
+            &mut s,
+            &nl,
+            &k,
+            &visc,
+            &per,
+            &[],
+            &pc,
+            eta2,
+            &walls,
+        );
+        assert_eq!(s.wdot.len(), s.len(), "the volume rates are written");
+        let (dm, dm_scale) = net(&s.rdot, |r| SVector::<f64, 2>::new(r, 0.0));
+        assert!(dm_scale > 0.0, "no mass flux at all");
+        assert!(
+            dm[0].abs() <= 1e-12 * dm_scale,
+            "step {step}: Σ dm/dt {dm:?}"
+        );
+        let rates: Vec<SVector<f64, 2>> = s.acc.iter().zip(&s.m).map(|(a, m)| *m * a).collect();
+        let (f, fs) = net(&rates, |x| x);
+        assert!(
+            f.norm() <= 1e-12 * fs,
+            "step {step}: net force {f:?} vs {fs}"
+        );
+        // Forward Euler on ω, ωρ, ωρv: the totals of mass and momentum stay put.
+        for (a, rate) in rates.iter().enumerate() {
+            let mv = s.m[a] * s.v[a] + dt * rate;
+            s.m[a] += dt * s.rdot[a];
+            s.vol[a] += dt * s.wdot[a];
+            s.v[a] = mv / s.m[a];
+            s.rho[a] = s.m[a] / s.vol[a];
+            let q = s.rho[a] / 1000.0;
+            s.p[a] = b * (q.powi(7) - 1.0);
+            s.c[a] = cs0 * q * q * q;
+            let mut xn = s.x[a] + dt * s.v[a];
+            for c in 0..2 {
+                xn[c] = xn[c].rem_euclid(l);
+            }
+            s.x[a] = xn;
+        }
+    }
+    let mass: f64 = s.m.iter().sum();
+    assert!((mass - mass0).abs() <= 1e-13 * mass0, "{mass} vs {mass0}");
+    // The particle masses did change: mass moved between particles.
+    let moved =
+        s.m.iter()
+            .zip(&m_start)
+            .filter(|(m, m0)| (**m - **m0).abs() > 1e-9 * **m0)
+            .count();
+    assert!(moved > s.len() / 2, "{moved}");
 }
 
 #[test]

@@ -5,12 +5,11 @@
 //! `step_predictor_corrector_Conservative_2D`, `step_symplectic_Conservative_2D`, and
 //! `correct_Conservative_2D` (the momentum rate ω·(flux sum) + ωρg).
 
-use super::{evaluate, History, Integrator};
+use super::{evaluate, History, Integrator, Saved};
 use crate::error::Result;
 use crate::solver::checkpoint::{Reader, Writer};
 use crate::solver::hooks::{Hooks, Update};
 use crate::solver::step::Core;
-use nalgebra::SVector;
 
 /// Which pattern the conservative stepper follows. SPHysics: `i_algorithm` 1 or 3.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -22,47 +21,38 @@ pub enum Scheme {
     Symplectic,
 }
 
-/// The conserved variables at the start of a step.
+/// The state at the start of a step: the positions, velocities and thermal energies of
+/// [`Saved`], with the mass ωρ and the volume ω (the momentum is their ωρ·v).
 #[derive(Debug, Clone)]
 struct Held<const D: usize> {
-    x: Vec<SVector<f64, D>>,
-    v: Vec<SVector<f64, D>>,
-    mv: Vec<SVector<f64, D>>,
+    base: Saved<D>,
     m: Vec<f64>,
     w: Vec<f64>,
-    te: Vec<f64>,
 }
 
 impl<const D: usize> Held<D> {
     fn of(core: &Core<D>) -> Self {
-        let s = &core.s;
         Self {
-            x: s.x.clone(),
-            v: s.v.clone(),
-            mv: s.v.iter().zip(&s.m).map(|(v, m)| *m * v).collect(),
-            m: s.m.clone(),
-            w: s.vol.clone(),
-            te: s.te.clone(),
+            base: Saved::of(core),
+            m: core.s.m.clone(),
+            w: core.s.vol.clone(),
         }
     }
 
+    /// Saves the fluid's state (the conservative solver runs with repulsive walls only, whose
+    /// particles have no density to save: [`Saved::save`] covers the fluid).
     fn save(&mut self, core: &Core<D>) {
-        let s = &core.s;
+        self.base.save(core);
         for a in core.fluid() {
-            self.x[a] = s.x[a];
-            self.v[a] = s.v[a];
-            self.mv[a] = s.m[a] * s.v[a];
-            self.m[a] = s.m[a];
-            self.w[a] = s.vol[a];
-            self.te[a] = s.te[a];
+            self.m[a] = core.s.m[a];
+            self.w[a] = core.s.vol[a];
         }
     }
 }
 
 impl<const D: usize> History for Held<D> {
     fn forget(&mut self, a: usize) {
-        self.v[a] = SVector::zeros();
-        self.mv[a] = SVector::zeros();
+        self.base.forget(a);
     }
 }
 
@@ -76,12 +66,12 @@ fn advance<const D: usize>(core: &mut Core<D>, o: &Held<D>, f: f64) {
         let s = &mut core.s;
         let m = o.m[a] + f * s.rdot[a];
         let w = o.w[a] + f * s.wdot[a];
-        s.v[a] = (o.mv[a] + f * rate) / m;
+        s.v[a] = (o.m[a] * o.base.v[a] + f * rate) / m;
         s.m[a] = m;
         s.vol[a] = w;
         s.rho[a] = m / w;
         s.te[a] = if gas {
-            o.te[a] + f * s.tedot[a]
+            o.base.te[a] + f * s.tedot[a]
         } else {
             // Barotropic: no energy equation; the thermal energy is the (zero) total energy
             // less the kinetic, as the conservative build's ENERGY file reports it.
@@ -133,7 +123,7 @@ impl<const D: usize> Integrator<D> for Conservative<D> {
         }
         self.held.save(core);
         for a in core.fluid() {
-            core.s.x[a] = self.held.x[a] + dt2 * core.xdot(a);
+            core.s.x[a] = self.held.base.x[a] + dt2 * core.xdot(a);
         }
         advance(core, &self.held, dt2);
         hooks.after_update(core, Update::Predictor, dt)?;
@@ -146,8 +136,8 @@ impl<const D: usize> Integrator<D> for Conservative<D> {
                     next_dt = self.ddt_p.min(self.ddt_c);
                 }
                 for a in core.fluid() {
-                    let x_half = o.x[a] + dt2 * core.xdot(a);
-                    core.s.x[a] = 2.0 * x_half - o.x[a];
+                    let x_half = o.base.x[a] + dt2 * core.xdot(a);
+                    core.s.x[a] = 2.0 * x_half - o.base.x[a];
                 }
                 // y^{n+1} = 2 (y^n + dt/2 rate) − y^n = y^n + dt·rate.
                 advance(core, o, dt);
@@ -156,7 +146,7 @@ impl<const D: usize> Integrator<D> for Conservative<D> {
             Scheme::Symplectic => {
                 advance(core, o, dt);
                 for a in core.fluid() {
-                    core.s.x[a] = o.x[a] + dt2 * (o.v[a] + core.s.v[a]);
+                    core.s.x[a] = o.base.x[a] + dt2 * (o.base.v[a] + core.s.v[a]);
                 }
                 hooks.after_update(core, Update::Corrector, dt)?;
                 if ivar {
@@ -170,24 +160,18 @@ impl<const D: usize> Integrator<D> for Conservative<D> {
 
     fn save(&self, w: &mut Writer) {
         let h = &self.held;
-        w.vecs(&h.x);
-        w.vecs(&h.v);
-        w.vecs(&h.mv);
+        h.base.write(w);
         w.f64s(&h.m);
         w.f64s(&h.w);
-        w.f64s(&h.te);
         w.f64(self.ddt_p);
         w.f64(self.ddt_c);
     }
 
     fn load(&mut self, r: &mut Reader, n: usize) -> Result<()> {
         let h = &mut self.held;
-        h.x = r.vecs("held x", Some(n))?;
-        h.v = r.vecs("held v", Some(n))?;
-        h.mv = r.vecs("held momentum", Some(n))?;
+        h.base.read(r, n)?;
         h.m = r.f64s("held mass", Some(n))?;
         h.w = r.f64s("held volume", Some(n))?;
-        h.te = r.f64s("held te", Some(n))?;
         self.ddt_p = r.f64("ddt_p")?;
         self.ddt_c = r.f64("ddt_c")?;
         Ok(())
