@@ -178,41 +178,50 @@ fn riemann_box(seed: u64, eps: f64) -> RiemannBox {
     }
 }
 
+impl RiemannBox {
+    /// One force evaluation with the boundary model `B` (no walls) over fresh lists.
+    fn pass<B: sphysics::solver::boundary::Model>(&mut self) {
+        let active = vec![true; self.s.len()];
+        let nl = build(&self.s.x, &active, 2.0 * self.h, &self.per, 0);
+        pass::<CubicSpline, NoCorrection, Laminar, B, 2>(
+            &mut self.s,
+            &nl,
+            &self.k,
+            &self.visc,
+            &self.per,
+            &[],
+            &self.pc,
+            self.eta2,
+            &sphysics::solver::boundary::Walls::default(),
+        );
+    }
+
+    /// Moves particle `a` by `dx`, wrapped into the box, and sets its p and c from its ρ.
+    fn finish(&mut self, a: usize, dx: SVector<f64, 2>) {
+        let s = &mut self.s;
+        let mut xn = s.x[a] + dx;
+        for c in 0..2 {
+            xn[c] = xn[c].rem_euclid(self.l);
+        }
+        s.x[a] = xn;
+        let q = s.rho[a] / 1000.0;
+        s.p[a] = self.b * (q.powi(7) - 1.0);
+        s.c[a] = self.cs0 * q * q * q;
+    }
+}
+
 /// The Parshikov Riemann pair terms with the MUSCL reconstruction (issue 38): the star state
 /// of a pair seen from b is the mirror of the one seen from a (u* → −u*, the same P*, the
 /// limiter odd in its arguments), so the pair forces cancel and a periodic box without walls
 /// or gravity keeps its momentum.
 #[test]
 fn parshikov_riemann_pairs_conserve_momentum() {
-    let RiemannBox {
-        mut s,
-        per,
-        k,
-        visc,
-        pc,
-        eta2,
-        l,
-        h,
-        b,
-        cs0,
-    } = riemann_box(11, 0.5);
-    let p0 = momentum(&s);
+    let mut bx = riemann_box(11, 0.5);
+    let p0 = momentum(&bx.s);
     let dt = 1e-5;
-    let active = vec![true; s.len()];
-    let walls = sphysics::solver::boundary::Walls::default();
     for step in 0..300 {
-        let nl = build(&s.x, &active, 2.0 * h, &per, 0);
-        pass::<CubicSpline, NoCorrection, Laminar, Parshikov, 2>(
-            &mut s,
-            &nl,
-            &k,
-            &visc,
-            &per,
-            &[],
-            &pc,
-            eta2,
-            &walls,
-        );
+        bx.pass::<Parshikov>();
+        let s = &bx.s;
         assert_eq!(
             s.grad_rho.len(),
             s.len(),
@@ -228,22 +237,17 @@ fn parshikov_riemann_pairs_conserve_momentum() {
             f.norm() <= 1e-12 * fs,
             "step {step}: net force {f:?} vs {fs}"
         );
-        for a in 0..s.len() {
+        for a in 0..bx.s.len() {
+            let s = &mut bx.s;
             let acc = s.acc[a];
             s.v[a] += dt * acc;
-            let mut xn = s.x[a] + dt * (s.v[a] + s.xcor[a]);
-            for c in 0..2 {
-                xn[c] = xn[c].rem_euclid(l);
-            }
-            s.x[a] = xn;
+            let dx = dt * (s.v[a] + s.xcor[a]);
             s.rho[a] += dt * s.rdot[a];
-            let q = s.rho[a] / 1000.0;
-            s.p[a] = b * (q.powi(7) - 1.0);
-            s.c[a] = cs0 * q * q * q;
+            bx.finish(a, dx);
         }
     }
-    let p1 = momentum(&s);
-    let rel = (p1 - p0).norm() / scale(&s);
+    let p1 = momentum(&bx.s);
+    let rel = (p1 - p0).norm() / scale(&bx.s);
     assert!(rel < 1e-12, "momentum drift {rel:e}: {p0:?} -> {p1:?}");
 }
 
@@ -261,36 +265,13 @@ fn net<T: Copy>(v: &[T], f: impl Fn(T) -> SVector<f64, 2>) -> (SVector<f64, 2>, 
 /// MUSCL reconstruction included (the HLLC state seen from b is a's mirrored).
 #[test]
 fn vila_fluxes_conserve_mass_and_momentum() {
-    let RiemannBox {
-        mut s,
-        per,
-        k,
-        visc,
-        pc,
-        eta2,
-        l,
-        h,
-        b,
-        cs0,
-    } = riemann_box(7, 0.0);
-    let active = vec![true; s.len()];
-    let walls = sphysics::solver::boundary::Walls::default();
-    let m_start = s.m.clone();
-    let mass0: f64 = s.m.iter().sum();
+    let mut bx = riemann_box(7, 0.0);
+    let m_start = bx.s.m.clone();
+    let mass0: f64 = bx.s.m.iter().sum();
     let dt = 1e-5;
     for step in 0..200 {
-        let nl = build(&s.x, &active, 2.0 * h, &per, 0);
-        pass::<CubicSpline, NoCorrection, Laminar, Vila, 2>(
-            &mut s,
-            &nl,
-            &k,
-            &visc,
-            &per,
-            &[],
-            &pc,
-            eta2,
-            &walls,
-        );
+        bx.pass::<Vila>();
+        let s = &bx.s;
         assert_eq!(s.wdot.len(), s.len(), "the volume rates are written");
         let (dm, dm_scale) = net(&s.rdot, |r| SVector::<f64, 2>::new(r, 0.0));
         assert!(dm_scale > 0.0, "no mass flux at all");
@@ -306,21 +287,17 @@ fn vila_fluxes_conserve_mass_and_momentum() {
         );
         // Forward Euler on ω, ωρ, ωρv: the totals of mass and momentum stay put.
         for (a, rate) in rates.iter().enumerate() {
+            let s = &mut bx.s;
             let mv = s.m[a] * s.v[a] + dt * rate;
             s.m[a] += dt * s.rdot[a];
             s.vol[a] += dt * s.wdot[a];
             s.v[a] = mv / s.m[a];
             s.rho[a] = s.m[a] / s.vol[a];
-            let q = s.rho[a] / 1000.0;
-            s.p[a] = b * (q.powi(7) - 1.0);
-            s.c[a] = cs0 * q * q * q;
-            let mut xn = s.x[a] + dt * s.v[a];
-            for c in 0..2 {
-                xn[c] = xn[c].rem_euclid(l);
-            }
-            s.x[a] = xn;
+            let dx = dt * s.v[a];
+            bx.finish(a, dx);
         }
     }
+    let s = &bx.s;
     let mass: f64 = s.m.iter().sum();
     assert!((mass - mass0).abs() <= 1e-13 * mass0, "{mass} vs {mass0}");
     // The particle masses did change: mass moved between particles.
